@@ -1,0 +1,165 @@
+#include "neighbours/neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace isph2 {
+namespace {
+
+void checkInput(std::span<const Vec2> points, double radius) {
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw std::invalid_argument("neighbour search: radius " + std::to_string(radius) +
+                                " must be positive and finite");
+  if (points.size() >= std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("neighbour search: too many points (" +
+                                std::to_string(points.size()) + ")");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite())
+      throw std::invalid_argument("neighbour search: point " + std::to_string(i) +
+                                  " has a non-finite coordinate");
+}
+
+/// Particles sorted by the key of their cell, cells numbered column-major (x major, y minor)
+/// so that the three cells (cx, cy-1..cy+1) form one contiguous key range.
+struct CellIndex {
+  Vec2 origin;
+  double inverse_cell = 0.0;
+  std::int64_t rows = 0;
+  std::vector<std::int64_t> sorted_keys;
+  std::vector<std::uint32_t> sorted_points;
+
+  std::int64_t cellX(const Vec2& r) const {
+    return static_cast<std::int64_t>(std::floor((r.x() - origin.x()) * inverse_cell));
+  }
+  std::int64_t cellY(const Vec2& r) const {
+    return static_cast<std::int64_t>(std::floor((r.y() - origin.y()) * inverse_cell));
+  }
+  std::int64_t key(std::int64_t cx, std::int64_t cy) const { return cx * rows + cy; }
+};
+
+CellIndex buildCellIndex(std::span<const Vec2> points, double radius) {
+  CellIndex index;
+  Vec2 lo = points[0], hi = points[0];
+  for (const Vec2& r : points) {
+    lo = lo.cwiseMin(r);
+    hi = hi.cwiseMax(r);
+  }
+  // A cell slightly larger than the radius: floating-point rounding of the cell coordinate
+  // can then never put two points closer than the radius two cells apart.
+  const double cell = radius * (1.0 + 1e-10);
+  index.origin = lo - Vec2::Constant(cell);
+  index.inverse_cell = 1.0 / cell;
+  const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y()) / cell + 3.0;
+  if (extent * extent > 9.0e18)
+    throw std::invalid_argument("neighbour search: the points span " +
+                                std::to_string(extent) + " cells; radius too small for the "
+                                "extent of the point set");
+  index.rows = static_cast<std::int64_t>((hi.y() - lo.y()) / cell) + 3;
+
+  const std::size_t n = points.size();
+  std::vector<std::int64_t> keys(n);
+  for (std::size_t i = 0; i < n; ++i)
+    keys[i] = index.key(index.cellX(points[i]), index.cellY(points[i]));
+  index.sorted_points.resize(n);
+  std::iota(index.sorted_points.begin(), index.sorted_points.end(), 0u);
+  std::stable_sort(index.sorted_points.begin(), index.sorted_points.end(),
+                   [&keys](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+  index.sorted_keys.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    index.sorted_keys[k] = keys[index.sorted_points[k]];
+  return index;
+}
+
+/// Appends the neighbours of particle i, sorted, to out.
+void searchOne(std::span<const Vec2> points, const CellIndex& index, double radius2,
+               std::size_t i, std::vector<std::uint32_t>& out) {
+  const Vec2& ri = points[i];
+  const std::int64_t cx = index.cellX(ri), cy = index.cellY(ri);
+  const std::size_t first = out.size();
+  for (std::int64_t dx = -1; dx <= 1; ++dx) {
+    const auto begin = std::lower_bound(index.sorted_keys.begin(), index.sorted_keys.end(),
+                                        index.key(cx + dx, cy - 1));
+    const auto end = std::upper_bound(begin, index.sorted_keys.end(), index.key(cx + dx, cy + 1));
+    for (auto it = begin; it != end; ++it) {
+      const std::uint32_t j = index.sorted_points[it - index.sorted_keys.begin()];
+      if (j != i && (points[j] - ri).squaredNorm() < radius2)
+        out.push_back(j);
+    }
+  }
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+}
+
+} // namespace
+
+NeighbourList findNeighbours(std::span<const Vec2> points, double radius) {
+  checkInput(points, radius);
+  NeighbourList list;
+  const std::size_t n = points.size();
+  list.offsets.assign(n + 1, 0);
+  if (n == 0)
+    return list;
+  const CellIndex index = buildCellIndex(points, radius);
+  const double radius2 = radius * radius;
+
+  // Each thread searches a contiguous block of particles into its own buffer; the buffers
+  // are then concatenated in order, so no thread writes another's output.
+  int threads = 1;
+#ifdef _OPENMP
+  threads = omp_get_max_threads();
+#endif
+  std::vector<std::vector<std::uint32_t>> buffers(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+    const std::size_t end =
+        n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+    auto& buffer = buffers[static_cast<std::size_t>(t)];
+    buffer.reserve((end - begin) * 24);
+    for (std::size_t i = begin; i < end; ++i) {
+      searchOne(points, index, radius2, i, buffer);
+      list.offsets[i + 1] = buffer.size(); // local count, made global below
+    }
+  }
+  std::size_t base = 0;
+  for (int t = 0; t < threads; ++t) {
+    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+    const std::size_t end =
+        n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+    for (std::size_t i = begin; i < end; ++i)
+      list.offsets[i + 1] += base;
+    base += buffers[static_cast<std::size_t>(t)].size();
+  }
+  list.indices.reserve(base);
+  for (auto& buffer : buffers)
+    list.indices.insert(list.indices.end(), buffer.begin(), buffer.end());
+  return list;
+}
+
+NeighbourList findNeighboursBruteForce(std::span<const Vec2> points, double radius) {
+  checkInput(points, radius);
+  NeighbourList list;
+  const std::size_t n = points.size();
+  list.offsets.assign(n + 1, 0);
+  const double radius2 = radius * radius;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && (points[j] - points[i]).squaredNorm() < radius2)
+        list.indices.push_back(static_cast<std::uint32_t>(j));
+    list.offsets[i + 1] = list.indices.size();
+  }
+  return list;
+}
+
+} // namespace isph2

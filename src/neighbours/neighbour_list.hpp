@@ -1,0 +1,35 @@
+// Fixed-radius neighbour search in 2D: a cell list (particles sorted by cell key) searched
+// with OpenMP, and a brute-force reference for tests.
+#pragma once
+
+#include "particles/particle_set.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace isph2 {
+
+/// Neighbours in compressed rows: the neighbours of i are
+/// indices[offsets[i] .. offsets[i+1]), sorted ascending, never i itself.
+/// A pair (i, j) is a neighbour when |r_j - r_i| < radius (strictly).
+struct NeighbourList {
+  std::vector<std::size_t> offsets{0};
+  std::vector<std::uint32_t> indices;
+
+  std::size_t particleCount() const { return offsets.size() - 1; }
+  std::size_t pairCount() const { return indices.size(); }
+  std::span<const std::uint32_t> row(std::size_t i) const {
+    return {indices.data() + offsets[i], offsets[i + 1] - offsets[i]};
+  }
+};
+
+/// Cell-list search. Throws std::invalid_argument for a radius that is not positive and
+/// finite, a non-finite coordinate (naming the particle) or more than 2^32-1 points.
+NeighbourList findNeighbours(std::span<const Vec2> points, double radius);
+
+/// O(N^2) reference search with the same contract, for tests.
+NeighbourList findNeighboursBruteForce(std::span<const Vec2> points, double radius);
+
+} // namespace isph2

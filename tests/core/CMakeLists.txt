@@ -1,0 +1,12 @@
+add_executable(isph2_core_tests
+  main.cpp
+  test_kernels.cpp
+  test_neighbours.cpp
+  test_operators_exact.cpp
+  test_convergence.cpp
+  test_free_surface.cpp
+  test_fallbacks.cpp
+)
+target_link_libraries(isph2_core_tests PRIVATE isph2_core Catch2::Catch2)
+isph2_set_warnings(isph2_core_tests)
+catch_discover_tests(isph2_core_tests TEST_PREFIX "core: ")
