@@ -1,6 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 add_subdirectory(core)
+add_subdirectory(cases)
 if(ISPH2_BUILD_VTK)
   add_subdirectory(vtk)
   add_subdirectory(python)

@@ -1,0 +1,285 @@
+// CaseDefinition::validate, the default domain, and the case-file names of the enums in
+// case_definition.hpp. Messages name the case-file key ("resolution.dx = -1: ...") so the
+// loader only has to prefix the file name.
+#include "cases/case_definition.hpp"
+#include "cases/case_loader.hpp"
+
+#include "kernels/kernels.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace isph2 {
+namespace {
+
+std::string num(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string vec(const Vec2& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "]"; }
+
+[[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) {
+  throw std::invalid_argument(key + " = " + value + ": " + why);
+}
+
+void positive(const std::string& key, double v) {
+  if (!(v > 0.0) || !std::isfinite(v))
+    fail(key, num(v), "must be positive");
+}
+
+void nonNegative(const std::string& key, double v) {
+  if (!(v >= 0.0) || !std::isfinite(v))
+    fail(key, num(v), "must be zero or positive");
+}
+
+/// Sub-dx tolerance for "inside" tests, so blocks that end exactly on a wall pass.
+constexpr double kInsideTolerance = 1e-9;
+
+bool inside(const FluidBlock& b, const Vec2& lo, const Vec2& hi, double dx) {
+  const double tol = kInsideTolerance * std::max(1.0, dx);
+  return (b.origin.array() >= lo.array() - tol).all() &&
+         ((b.origin + b.size).array() <= hi.array() + tol).all();
+}
+
+std::string blockKey(std::size_t i) { return "geometry.fluid[" + std::to_string(i) + "]"; }
+
+void validateFluid(const CaseDefinition& d) {
+  if (d.fluid.empty())
+    fail("geometry.fluid", "[]", "needs at least one fluid block {origin, size}");
+  for (std::size_t i = 0; i < d.fluid.size(); ++i) {
+    const FluidBlock& b = d.fluid[i];
+    if (!b.origin.allFinite())
+      fail(blockKey(i) + ".origin", vec(b.origin), "must be finite");
+    if (!(b.size.array() > 0.0).all() || !b.size.allFinite())
+      fail(blockKey(i) + ".size", vec(b.size), "both sides must be positive");
+    if (d.tank && !inside(b, Vec2::Zero(), Vec2(d.tank->width, d.tank->height), d.dx))
+      fail(blockKey(i), "{ origin = " + vec(b.origin) + ", size = " + vec(b.size) + " }",
+           "lies outside the tank [0, " + num(d.tank->width) + "] x [0, " + num(d.tank->height) +
+               "]");
+  }
+}
+
+void validatePeriodic(const CaseDefinition& d) {
+  const Periodicity& p = d.periodic;
+  if (!p.any())
+    return;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (!(axis == 0 ? p.x : p.y))
+      continue;
+    const char* name = axis == 0 ? "x" : "y";
+    const double length = p.hi[axis] - p.lo[axis];
+    if (!(length > 0.0))
+      fail("geometry.periodic.hi", vec(p.hi),
+           std::string("must exceed geometry.periodic.lo = ") + vec(p.lo) + " in " + name);
+    // The lattice must close on itself, else the seam has a gap or an overlap.
+    const double cells = length / d.dx;
+    if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+      fail("geometry.periodic", "{ lo = " + vec(p.lo) + ", hi = " + vec(p.hi) + " }",
+           std::string("length in ") + name + " (" + num(length) +
+               ") is not a multiple of resolution.dx = " + num(d.dx));
+    if (d.tank)
+      fail(std::string("geometry.periodic.") + name, "true",
+           "a tank has walls in x and a floor in y; periodic boundaries and a tank exclude each "
+           "other");
+  }
+  const Vec2 lo(p.x ? p.lo.x() : -INFINITY, p.y ? p.lo.y() : -INFINITY);
+  const Vec2 hi(p.x ? p.hi.x() : INFINITY, p.y ? p.hi.y() : INFINITY);
+  for (std::size_t i = 0; i < d.fluid.size(); ++i)
+    if (!inside(d.fluid[i], lo, hi, d.dx))
+      fail(blockKey(i), "{ origin = " + vec(d.fluid[i].origin) + ", size = " +
+                            vec(d.fluid[i].size) + " }",
+           "lies outside the periodic box " + vec(p.lo) + " - " + vec(p.hi));
+}
+
+void validateResolution(const CaseDefinition& d) {
+  positive("resolution.dx", d.dx);
+  if (!(d.scheme.h_over_dx >= 1.0 && d.scheme.h_over_dx <= 3.0))
+    fail("resolution.h_over_dx", num(d.scheme.h_over_dx), "must be in [1, 3]");
+  try {
+    (void)makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx);
+  } catch (const std::invalid_argument& e) {
+    fail("resolution.kernel", "\"" + d.scheme.kernel + "\"", e.what());
+  }
+}
+
+/// Limits known before the run (the CFL limit needs the flow speed, checked per step).
+void validateTimeStep(const CaseDefinition& d) {
+  positive("time.dt", d.time.dt);
+  positive("time.end", d.time.end_time);
+  positive("time.cfl", d.time.cfl);
+  positive("time.viscous", d.time.viscous);
+  positive("time.gravity", d.time.gravity);
+  const double h = d.scheme.h_over_dx * d.dx;
+  if (d.physics.kinematic_viscosity > 0.0) {
+    const double limit = d.time.viscous * h * h / d.physics.kinematic_viscosity;
+    if (d.time.dt > limit)
+      fail("time.dt", num(d.time.dt),
+           "exceeds the viscous limit time.viscous h^2 / nu = " + num(limit) + " s");
+  }
+  if (d.physics.gravity && d.physics.gravity->norm() > 0.0) {
+    const double limit = d.time.gravity * std::sqrt(h / d.physics.gravity->norm());
+    if (d.time.dt > limit)
+      fail("time.dt", num(d.time.dt),
+           "exceeds the gravity limit time.gravity sqrt(h / |g|) = " + num(limit) + " s");
+  }
+}
+
+void validatePhysicsAndInitial(const CaseDefinition& d) {
+  positive("physics.density", d.physics.density);
+  nonNegative("physics.viscosity", d.physics.kinematic_viscosity);
+  if (d.physics.gravity && !d.physics.gravity->allFinite())
+    fail("physics.gravity", vec(*d.physics.gravity), "must be finite");
+  if (!std::isfinite(d.initial.omega))
+    fail("initial.omega", num(d.initial.omega), "must be finite");
+  nonNegative("initial.speed", d.initial.speed);
+  const bool tg = d.initial.velocity == InitialVelocity::TaylorGreen ||
+                  d.initial.pressure == InitialPressure::TaylorGreen;
+  if (tg && !(d.periodic.x && d.periodic.y))
+    fail(d.initial.velocity == InitialVelocity::TaylorGreen ? "initial.velocity" : "initial.pressure",
+         "\"taylor_green\"", "needs a periodic box in x and y (geometry.periodic)");
+  if (d.initial.pressure == InitialPressure::Hydrostatic && !d.physics.gravity)
+    fail("initial.pressure", "\"hydrostatic\"", "needs physics.gravity");
+}
+
+void validateDomainAndOutput(const CaseDefinition& d) {
+  if (!(d.domain_hi.array() > d.domain_lo.array()).all())
+    fail("geometry.domain", "{ lo = " + vec(d.domain_lo) + ", hi = " + vec(d.domain_hi) + " }",
+         "hi must exceed lo in x and y");
+  for (std::size_t i = 0; i < d.fluid.size(); ++i)
+    if (!inside(d.fluid[i], d.domain_lo, d.domain_hi, d.dx))
+      fail(blockKey(i), "{ origin = " + vec(d.fluid[i].origin) + ", size = " +
+                            vec(d.fluid[i].size) + " }",
+           "lies outside geometry.domain " + vec(d.domain_lo) + " - " + vec(d.domain_hi));
+  positive("output.interval", d.output.interval);
+  nonNegative("output.diagnostics_interval", d.output.diagnostics_interval);
+}
+
+/// Wraps the scheme's own validate() so its message says which part of the case it is.
+template <class S> void validatePart(const char* section, const S& settings) {
+  try {
+    settings.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(section) + ": " + e.what());
+  }
+}
+
+} // namespace
+
+void CaseDefinition::validate() const {
+  validateResolution(*this);
+  if (tank) {
+    positive("geometry.tank.width", tank->width);
+    positive("geometry.tank.height", tank->height);
+  }
+  validateFluid(*this);
+  validatePeriodic(*this);
+  validatePhysicsAndInitial(*this);
+  validateTimeStep(*this);
+  validateDomainAndOutput(*this);
+  validatePart("scheme", scheme);
+  validatePart("physics", physics);
+  validatePart("time", time);
+}
+
+void setDefaultDomain(CaseDefinition& d) {
+  const double h = d.scheme.h_over_dx * d.dx;
+  double support = 3.0 * h; // the widest kernel's, should the name be invalid (validate says so)
+  try {
+    support = kernelSupport(makeKernel(d.scheme.kernel, h));
+  } catch (const std::invalid_argument&) {
+  }
+  // Wall and dummy layers fill one support behind each wall; a few dx more before a fluid
+  // particle counts as having left.
+  const double margin = support + 3.0 * d.dx;
+  Vec2 lo = Vec2::Constant(INFINITY), hi = Vec2::Constant(-INFINITY);
+  if (d.tank) {
+    lo = Vec2::Zero();
+    hi = Vec2(d.tank->width, 1.5 * d.tank->height); // splashes rise above the walls
+  } else {
+    for (const auto& b : d.fluid) {
+      lo = lo.cwiseMin(b.origin);
+      hi = hi.cwiseMax(b.origin + b.size);
+    }
+    if (d.fluid.empty())
+      lo = hi = Vec2::Zero();
+    const Vec2 extent = hi - lo; // free jets and arms: room of one extent on each side
+    lo -= extent;
+    hi += extent;
+  }
+  if (d.periodic.x) {
+    lo.x() = d.periodic.lo.x();
+    hi.x() = d.periodic.hi.x();
+  }
+  if (d.periodic.y) {
+    lo.y() = d.periodic.lo.y();
+    hi.y() = d.periodic.hi.y();
+  }
+  d.domain_lo = lo - Vec2::Constant(margin);
+  d.domain_hi = hi + Vec2::Constant(margin);
+}
+
+// ---- names ---------------------------------------------------------------------------------
+namespace {
+
+template <class E, std::size_t N>
+E parseName(std::string_view s, const std::array<std::pair<E, const char*>, N>& names,
+            const char* what) {
+  for (const auto& [value, text] : names)
+    if (s == text)
+      return value;
+  std::string accepted;
+  for (const auto& [value, text] : names)
+    accepted += (accepted.empty() ? "" : ", ") + std::string(text);
+  throw std::invalid_argument("unknown " + std::string(what) + " \"" + std::string(s) +
+                              "\" (accepted: " + accepted + ")");
+}
+
+template <class E, std::size_t N>
+std::string nameOf(E v, const std::array<std::pair<E, const char*>, N>& names) {
+  for (const auto& [value, text] : names)
+    if (value == v)
+      return text;
+  return "?";
+}
+
+constexpr std::array<std::pair<InitialVelocity, const char*>, 3> kVelocityNames{{
+    {InitialVelocity::Rest, "rest"},
+    {InitialVelocity::RigidRotation, "rigid_rotation"},
+    {InitialVelocity::TaylorGreen, "taylor_green"},
+}};
+constexpr std::array<std::pair<InitialPressure, const char*>, 4> kPressureNames{{
+    {InitialPressure::Zero, "zero"},
+    {InitialPressure::Hydrostatic, "hydrostatic"},
+    {InitialPressure::RotatingSquareSeries, "rotating_square_series"},
+    {InitialPressure::TaylorGreen, "taylor_green"},
+}};
+constexpr std::array<std::pair<ObservableSet, const char*>, 5> kObservableNames{{
+    {ObservableSet::None, "none"},
+    {ObservableSet::Hydrostatic, "hydrostatic"},
+    {ObservableSet::DamBreak, "dam_break"},
+    {ObservableSet::RotatingSquare, "rotating_square"},
+    {ObservableSet::TaylorGreen, "taylor_green"},
+}};
+
+} // namespace
+
+std::string name(InitialVelocity v) { return nameOf(v, kVelocityNames); }
+std::string name(InitialPressure v) { return nameOf(v, kPressureNames); }
+std::string name(ObservableSet v) { return nameOf(v, kObservableNames); }
+InitialVelocity parseInitialVelocity(std::string_view s) {
+  return parseName(s, kVelocityNames, "initial velocity");
+}
+InitialPressure parseInitialPressure(std::string_view s) {
+  return parseName(s, kPressureNames, "initial pressure");
+}
+ObservableSet parseObservableSet(std::string_view s) {
+  return parseName(s, kObservableNames, "observable set");
+}
+
+} // namespace isph2

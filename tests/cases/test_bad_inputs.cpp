@@ -1,0 +1,127 @@
+// Bad case files and bad overrides: each is a CaseError whose message names the file, the
+// key and the value, so a user can find and fix it.
+#include "cases/case_loader.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+using namespace isph2;
+
+namespace {
+
+const char* const kFile = "bad_case.toml";
+
+/// A small valid case; each table row replaces one line of it (or adds one).
+const std::string kValid = R"(
+[case]
+observables = "dam_break"
+[geometry]
+tank = { width = 1.0, height = 0.5 }
+fluid = [{ origin = [0.0, 0.0], size = [0.2, 0.2] }]
+[resolution]
+dx = 0.01
+[physics]
+gravity = [0.0, -9.81]
+[time]
+dt = 5e-4
+end = 0.1
+)";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = kValid;
+  const auto at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+struct BadInput {
+  const char* what;
+  std::string text;
+  std::vector<std::string> sets;
+  std::vector<std::string> expected; ///< substrings of the message besides the file name
+};
+
+std::string messageOf(const BadInput& bad) {
+  CaseOverrides o;
+  o.sets = bad.sets;
+  try {
+    (void)loadCaseText(bad.text, kFile, o);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+} // namespace
+
+TEST_CASE("the valid base case loads", "[cases][errors]") {
+  CHECK_NOTHROW(loadCaseText(kValid, kFile));
+}
+
+TEST_CASE("bad inputs name the file, the key and the value", "[cases][errors]") {
+  const std::vector<BadInput> table = {
+      {"unknown section", kValid + "[outputs]\ninterval = 1\n", {}, {"outputs", "unknown section"}},
+      {"unknown key", replaced("dx = 0.01", "dx = 0.01\nspacing = 2"), {}, {"resolution.spacing", "2", "unknown key"}},
+      {"unknown key in an inline table", replaced("height = 0.5", "height = 0.5, depth = 3"), {}, {"geometry.tank.depth", "3"}},
+      {"wrong type", replaced("dx = 0.01", "dx = \"fine\""), {}, {"resolution.dx", "\"fine\"", "expected a number"}},
+      {"wrong type for a vector", replaced("gravity = [0.0, -9.81]", "gravity = -9.81"), {}, {"physics.gravity", "-9.81"}},
+      {"section that is not a table", "output = 3\n" + kValid, {}, {"output", "3", "expected a table"}},
+      {"dx zero", replaced("dx = 0.01", "dx = 0.0"), {}, {"resolution.dx", "= 0", "must be positive"}},
+      {"dx negative", replaced("dx = 0.01", "dx = -0.005"), {}, {"resolution.dx", "-0.005", "must be positive"}},
+      {"dx missing", replaced("dx = 0.01", ""), {}, {"resolution.dx", "missing"}},
+      {"dt zero", replaced("dt = 5e-4", "dt = 0"), {}, {"time.dt", "0", "must be positive"}},
+      {"dt negative", replaced("dt = 5e-4", "dt = -1e-3"), {}, {"time.dt", "-0.001", "must be positive"}},
+      {"dt above the gravity limit", replaced("dt = 5e-4", "dt = 0.5"), {}, {"time.dt", "0.5", "gravity limit"}},
+      {"end zero", replaced("end = 0.1", "end = 0.0"), {}, {"time.end", "0", "must be positive"}},
+      {"h_over_dx too small", replaced("dx = 0.01", "dx = 0.01\nh_over_dx = 0.5"), {}, {"resolution.h_over_dx", "0.5", "[1, 3]"}},
+      {"h_over_dx too large", replaced("dx = 0.01", "dx = 0.01\nh_over_dx = 3.5"), {}, {"resolution.h_over_dx", "3.5", "[1, 3]"}},
+      {"unknown kernel", replaced("dx = 0.01", "dx = 0.01\nkernel = \"gauss\""), {}, {"resolution.kernel", "\"gauss\""}},
+      {"negative density", replaced("gravity = [0.0, -9.81]", "gravity = [0.0, -9.81]\ndensity = -1000"), {}, {"physics.density", "-1000", "must be positive"}},
+      {"negative viscosity", replaced("gravity = [0.0, -9.81]", "gravity = [0.0, -9.81]\nviscosity = -1e-6"), {}, {"physics.viscosity", "-1e-06"}},
+      {"bad wall name", replaced("gravity = [0.0, -9.81]", "gravity = [0.0, -9.81]\nwall = \"sticky\""), {}, {"physics.wall", "\"sticky\"", "no_slip"}},
+      {"column outside its tank", replaced("origin = [0.0, 0.0]", "origin = [0.9, 0.0]"), {}, {"geometry.fluid[0]", "[0.9, 0]", "outside the tank"}},
+      {"zero fluid blocks", replaced("fluid = [{ origin = [0.0, 0.0], size = [0.2, 0.2] }]", "fluid = []"), {}, {"geometry.fluid", "[]", "at least one"}},
+      {"fluid block of zero size", replaced("size = [0.2, 0.2]", "size = [0.2, 0.0]"), {}, {"geometry.fluid[0].size", "[0.2, 0]", "positive"}},
+      {"fluid block without size", replaced(", size = [0.2, 0.2]", ""), {}, {"geometry.fluid[0].size", "missing"}},
+      {"bad observables name", replaced("observables = \"dam_break\"", "observables = \"surge\""), {}, {"case.observables", "\"surge\"", "dam_break"}},
+      {"bad scheme preset", kValid + "[scheme]\npreset = \"fancy\"\n", {}, {"scheme.preset", "\"fancy\""}},
+      {"bad scheme part", kValid + "[scheme]\ndivergence = \"exact\"\n", {}, {"scheme.divergence", "\"exact\""}},
+      {"bad solver type", kValid + "[solver]\ntype = \"cg\"\n", {}, {"solver.type", "\"cg\""}},
+      {"integer key given a float", kValid + "[solver]\nmax_iterations = 2.5\n", {}, {"solver.max_iterations", "2.5", "integer"}},
+      {"periodic box not a multiple of dx", replaced("tank = { width = 1.0, height = 0.5 }", "periodic = { x = true, lo = [0.0, 0.0], hi = [1.005, 1.0] }"), {}, {"geometry.periodic", "1.005", "multiple of resolution.dx"}},
+      {"periodic hi below lo", replaced("tank = { width = 1.0, height = 0.5 }", "periodic = { x = true, lo = [1.0, 0.0], hi = [0.0, 1.0] }"), {}, {"geometry.periodic.hi", "[0, 1]"}},
+      {"hydrostatic pressure without gravity", replaced("gravity = [0.0, -9.81]", "") + "[initial]\npressure = \"hydrostatic\"\n", {}, {"initial.pressure", "\"hydrostatic\"", "gravity"}},
+      {"bad --set key", kValid, {"resolution.spacing=0.02"}, {"--set resolution.spacing=0.02", "resolution.spacing", "unknown key"}},
+      {"--set in an unknown section", kValid, {"grid.dx=0.02"}, {"grid.dx", "0.02", "no section"}},
+      {"malformed --set (no =)", kValid, {"resolution.dx"}, {"--set resolution.dx", "malformed"}},
+      {"malformed --set (no section)", kValid, {"dx=0.02"}, {"--set dx=0.02", "malformed"}},
+      {"--set with a bad value", kValid, {"resolution.dx=-0.02"}, {"resolution.dx", "-0.02", "must be positive", "command line"}},
+      {"--set with a wrong type", kValid, {"resolution.dx=fine"}, {"resolution.dx", "\"fine\"", "expected a number", "command line"}},
+      {"TOML syntax error", replaced("dx = 0.01", "dx = = 0.01"), {}, {":8:6:", "TOML syntax error"}},
+  };
+  for (const auto& bad : table) {
+    INFO(bad.what);
+    const std::string message = messageOf(bad);
+    INFO(message);
+    CHECK(message.find(kFile) != std::string::npos);
+    for (const auto& part : bad.expected)
+      CHECK(message.find(part) != std::string::npos);
+  }
+}
+
+TEST_CASE("a TOML syntax error names file, line and column", "[cases][errors]") {
+  const std::string message = messageOf({"syntax", "[resolution]\ndx = 0.01\nkernel = \"wend\n", {}, {}});
+  CHECK(message.rfind(std::string(kFile) + ":3:", 0) == 0);
+  CHECK(message.find("TOML syntax error") != std::string::npos);
+}
+
+TEST_CASE("a missing file is a CaseError naming it", "[cases][errors]") {
+  CHECK_THROWS_WITH(loadCase("/nonexistent/case.toml"), Catch::Contains("/nonexistent/case.toml"));
+}
+
+TEST_CASE("the message format is file: key = value: why", "[cases][errors]") {
+  const std::string message = messageOf({"dx", replaced("dx = 0.01", "dx = -0.005"), {}, {}});
+  CHECK(message == std::string(kFile) + ": resolution.dx = -0.005: must be positive");
+}
