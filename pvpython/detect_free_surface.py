@@ -127,11 +127,10 @@ def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
     import isph2  # noqa: F401  (wrapped classes, so GetClientSideObject() is typed)
     import paraview.simple as pvs
-    plugin = isph2.plugin_path()
-    if not plugin or not os.path.exists(plugin):
-        sys.exit("detect_free_surface: the ISPH2 plugin was not found (%s); run through "
-                 "build/bin/isph2-pvbatch or set ISPH2_PLUGIN" % plugin)
-    pvs.LoadPlugin(plugin, ns=globals())
+    try:
+        isph2.load_plugin(ns=globals())  # LoadPlugin, unless the launcher preloaded it
+    except RuntimeError as e:
+        sys.exit("detect_free_surface: %s; run through build/bin/isph2-pvbatch" % e)
     os.makedirs(args.out, exist_ok=True)
 
     detector = ISPH2FreeSurfaceDetector(  # noqa: F821  (defined by LoadPlugin)

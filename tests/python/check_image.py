@@ -1,0 +1,33 @@
+"""Checks that the main job wrote its .vtp and a PNG that is not blank."""
+import os
+import sys
+
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+
+def main():
+    vtp, png = sys.argv[1], sys.argv[2]
+    for path in (vtp, png):
+        assert os.path.isfile(path) and os.path.getsize(path) > 0, "missing " + path
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    image = reader.GetOutput()
+    dims = image.GetDimensions()
+    scalars = image.GetPointData().GetScalars()
+    n, comps = scalars.GetNumberOfTuples(), scalars.GetNumberOfComponents()
+    assert dims[0] >= 100 and dims[1] >= 100, dims
+    # Variance of the pixel intensities over a sparse sample of pixels.
+    values = [sum(scalars.GetComponent(i, c) for c in range(min(3, comps)))
+              for i in range(0, n, 7)]
+    mean = sum(values) / len(values)
+    variance = sum((v - mean) ** 2 for v in values) / len(values)
+    distinct = len(set(values))
+    print("%s: %dx%d, variance %.1f, %d distinct values" % (png, dims[0], dims[1], variance,
+                                                           distinct))
+    assert variance > 10.0 and distinct > 3, "the PNG looks blank"
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
