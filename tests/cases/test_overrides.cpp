@@ -28,7 +28,7 @@ CaseDefinition load(const CaseOverrides& o) { return loadCaseText(kCase, "case.t
 
 } // namespace
 
-TEST_CASE("the preset defaults to isph2; --scheme conventional switches it", "[cases][overrides]") {
+TEST_CASE("the preset defaults to isph2 and --scheme conventional switches it", "[cases][overrides]") {
   const CaseDefinition plain = load({});
   CHECK(plain.scheme.preset == "isph2");
   CHECK(plain.scheme.ppe.laplacian == SchemeSettings::isph2().ppe.laplacian);
@@ -46,14 +46,14 @@ TEST_CASE("the preset defaults to isph2; --scheme conventional switches it", "[c
   CHECK(conv.scheme.ppe.alpha == 0.02);
 }
 
-TEST_CASE("--scheme with an unknown preset is an error naming it", "[cases][overrides]") {
+TEST_CASE("an unknown --scheme preset is an error naming it", "[cases][overrides]") {
   CaseOverrides o;
   o.scheme_preset = "fancy";
   CHECK_THROWS_WITH(load(o), Catch::Contains("scheme.preset") && Catch::Contains("fancy") &&
                                  Catch::Contains("case.toml"));
 }
 
-TEST_CASE("--set values are TOML values", "[cases][overrides]") {
+TEST_CASE("the values of --set are TOML values", "[cases][overrides]") {
   CaseOverrides o;
   o.sets = {"resolution.dx=0.02",          // float
             "solver.max_iterations=50",    // integer
@@ -80,7 +80,7 @@ TEST_CASE("--set values are TOML values", "[cases][overrides]") {
   CHECK(d.name == "renamed");
 }
 
-TEST_CASE("--set can add a section the file does not have", "[cases][overrides]") {
+TEST_CASE("a --set can add a section the file does not have", "[cases][overrides]") {
   CaseOverrides o;
   o.sets = {"output.interval=0.5", "initial.pressure=hydrostatic"};
   const CaseDefinition d = load(o);
@@ -88,7 +88,7 @@ TEST_CASE("--set can add a section the file does not have", "[cases][overrides]"
   CHECK(d.initial.pressure == InitialPressure::Hydrostatic);
 }
 
-TEST_CASE("--set wins over --scheme for scheme.preset; later --set wins", "[cases][overrides]") {
+TEST_CASE("a --set of scheme.preset wins over --scheme and a later --set wins", "[cases][overrides]") {
   CaseOverrides o;
   o.scheme_preset = "conventional";
   o.sets = {"scheme.preset=isph2", "resolution.dx=0.05", "resolution.dx=0.02"};
@@ -97,7 +97,7 @@ TEST_CASE("--set wins over --scheme for scheme.preset; later --set wins", "[case
   CHECK(d.dx == 0.02);
 }
 
-TEST_CASE("--until replaces time.end", "[cases][overrides]") {
+TEST_CASE("the --until time replaces time.end", "[cases][overrides]") {
   CaseOverrides o;
   o.until = 0.05;
   CHECK(load(o).time.end_time == 0.05);

@@ -1,0 +1,84 @@
+// isph2: run a case file, or describe it. main() only parses the command line and maps
+// errors to exit codes; the phases of a run are in run_command.cpp.
+#include "app/commands.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+using namespace isph2;
+using namespace isph2::app;
+
+namespace {
+
+const char* const kExitCodes =
+    "Exit codes: 0 success; 2 bad input (case file, --set, --scheme, command line);\n"
+    "3 numerical failure (NaN, CFL/viscous/gravity limit, particle left the domain, PPE\n"
+    "not converged: the last good state is written); 130 interrupted (state written).";
+
+/// The options run and info share: the case file and its overrides.
+void addCaseOptions(CLI::App& cmd, CaseArguments& args, std::optional<std::string>& scheme) {
+  cmd.add_option("case", args.case_path, "Case file (TOML), e.g. cases/dam_break.toml")
+      ->required();
+  cmd.add_option("--scheme", scheme,
+                 "Scheme preset, isph2 or conventional; replaces the file's scheme.preset, "
+                 "its other [scheme] keys still apply on top");
+  cmd.add_option("--set", args.overrides.sets,
+                 "Override one case key, section.key=value (value as in TOML: number, "
+                 "true/false, \"string\" or bare word, [array]); repeatable, later wins. "
+                 "Example: --set resolution.dx=0.01")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"isph2: I-SPH(2) free-surface SPH (incompressible SPH with 2nd-order "
+               "operators), 2D"};
+  app.set_version_flag("--version", "isph2 " ISPH2_VERSION);
+  app.require_subcommand(1);
+  app.footer(kExitCodes);
+
+  CaseArguments run_args, info_args;
+  std::optional<std::string> run_scheme, info_scheme;
+  std::optional<double> until;
+  std::string out_dir;
+  CLI::App* run = app.add_subcommand("run", "Simulate a case and write its outputs");
+  addCaseOptions(*run, run_args, run_scheme);
+  run->add_option("--until", until, "Stop at this simulated time [s] (replaces time.end)");
+  run->add_option("--out", out_dir,
+                  "Output directory (default out/<case name>); gets case.toml (the case as "
+                  "run), diagnostics.csv, observables.csv, particles.h5 (H5Part)");
+  run->footer(kExitCodes);
+  CLI::App* info = app.add_subcommand(
+      "info", "Describe a case without running it: particle counts per kind, dt and its "
+              "CFL/viscous/gravity limits, neighbours per particle, memory estimate");
+  addCaseOptions(*info, info_args, info_scheme);
+  info->footer(kExitCodes);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? exitcode::success : exitcode::bad_input;
+  }
+
+  try {
+    if (run->parsed()) {
+      run_args.overrides.scheme_preset = run_scheme;
+      run_args.overrides.until = until;
+      return runCommand(run_args, out_dir);
+    }
+    info_args.overrides.scheme_preset = info_scheme;
+    return infoCommand(info_args);
+  } catch (const CaseError& e) {
+    std::cerr << "isph2: error: " << e.what() << "\n";
+    return exitcode::bad_input;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "isph2: error: " << e.what() << "\n";
+    return exitcode::bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << "isph2: error: " << e.what() << "\n";
+    return exitcode::other_error;
+  }
+}

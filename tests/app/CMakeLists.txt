@@ -1,0 +1,52 @@
+# The isph2 command: help, info, exit codes and the outputs of a short coarse run.
+# Names have no spaces: with the project's CMake policy level (3.16, CMP0110 OLD) add_test
+# cannot run tests whose names contain spaces.
+set(cases ${PROJECT_SOURCE_DIR}/cases)
+set(check ${CMAKE_COMMAND} -DISPH2=$<TARGET_FILE:isph2>)
+set(script -P ${CMAKE_CURRENT_SOURCE_DIR}/check_command.cmake)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+
+add_test(NAME app:help COMMAND $<TARGET_FILE:isph2> --help)
+set_tests_properties(app:help PROPERTIES PASS_REGULAR_EXPRESSION "run.*info")
+add_test(NAME app:version COMMAND $<TARGET_FILE:isph2> --version)
+set_tests_properties(app:version PROPERTIES
+                     PASS_REGULAR_EXPRESSION "isph2 ${PROJECT_VERSION}")
+foreach(sub run info)
+  add_test(NAME app:${sub}_help COMMAND $<TARGET_FILE:isph2> ${sub} --help)
+  set_tests_properties(app:${sub}_help PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--scheme.*--set")
+endforeach()
+
+add_test(NAME app:info_dam_break COMMAND $<TARGET_FILE:isph2> info ${cases}/dam_break.toml)
+set_tests_properties(app:info_dam_break PROPERTIES
+                     PASS_REGULAR_EXPRESSION "fluid 6400.*CFL.*viscous.*gravity.*memory")
+
+add_test(NAME app:bad_case_file_exit_2
+         COMMAND ${check} "-DARGS=info|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_unknown_key.toml"
+                 -DEXPECT_CODE=2
+                 "-DEXPECT_STDERR=isph2: error: .*bad_unknown_key.toml: resolution.spacing = 0.02: unknown key"
+                 ${script})
+add_test(NAME app:bad_set_exit_2
+         COMMAND ${check} "-DARGS=run|${cases}/hydrostatic.toml|--set|resolution.dx=-0.05|--out|${out}/bad_set"
+                 -DEXPECT_CODE=2 "-DEXPECT_STDERR=hydrostatic.toml: resolution.dx = -0.05: must be positive"
+                 ${script})
+add_test(NAME app:bad_command_line_exit_2
+         COMMAND ${check} "-DARGS=run|--until" -DEXPECT_CODE=2 ${script})
+
+foreach(scheme isph2 conventional)
+  add_test(NAME app:run_hydrostatic_coarse_${scheme}
+           COMMAND ${check}
+                   "-DARGS=run|${cases}/hydrostatic.toml|--scheme|${scheme}|--set|resolution.dx=0.05|--until|0.05|--out|${out}/hydrostatic_${scheme}"
+                   -DEXPECT_CODE=0 -DOUT_DIR=${out}/hydrostatic_${scheme}
+                   "-DEXPECT_FILES=case.toml|diagnostics.csv|observables.csv|particles.h5"
+                   ${script})
+endforeach()
+
+# An impossible CFL coefficient makes the first step fail: exit 3, the check named and the
+# last good state written.
+add_test(NAME app:numerical_failure_exit_3
+         COMMAND ${check}
+                 "-DARGS=run|${cases}/dam_break_mm2.toml|--set|resolution.dx=0.04|--set|time.cfl=1e-9|--out|${out}/failure"
+                 -DEXPECT_CODE=3 -DOUT_DIR=${out}/failure
+                 "-DEXPECT_STDERR=numerical failure \\(CFL\\) at step 1.*particle.*last good state"
+                 "-DEXPECT_FILES=case.toml|particles.h5" ${script})
