@@ -108,6 +108,7 @@ def render(detector, args, png, counts):
     lut.IndexedColors = [0.23, 0.30, 0.75, 0.85, 0.15, 0.10]
     bar = pvs.GetScalarBar(lut, view)
     bar.Title = "free_surface"
+    bar.ComponentTitle = ""
     bar.TitleColor = bar.LabelColor = [0.1, 0.1, 0.1]
     display.SetScalarBarVisibility(view, True)
     title = pvs.Text(Text="I-SPH(2) free surface (%s): %d of %d particles"
@@ -156,4 +157,7 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # No sys.exit() on success: after rendering, SystemExit makes pvbatch abort (X error).
+    _rc = main()
+    if _rc:
+        sys.exit(_rc)

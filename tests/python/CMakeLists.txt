@@ -38,8 +38,7 @@ if(ISPH2_BUILD_PARAVIEW_PLUGIN)
                    --shape holed-square --dx 0.05 --out "${_out}" --name main_job
                    --resolution 640 480)
   set_tests_properties("python: main job detect_free_surface.py"
-                       PROPERTIES FIXTURES_SETUP main_job
-                                  PASS_REGULAR_EXPRESSION "surface particles: [1-9]")
+                       PROPERTIES FIXTURES_SETUP main_job)
   add_test(NAME "python: main job output files and PNG not blank"
            COMMAND "${_launch}/isph2-python" "${_here}/check_image.py"
                    "${_out}/main_job.vtp" "${_out}/main_job.png")

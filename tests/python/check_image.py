@@ -1,14 +1,31 @@
-"""Checks that the main job wrote its .vtp and a PNG that is not blank."""
+"""Checks that the main job wrote a .vtp with the detector's arrays and a PNG that is not
+blank."""
 import os
 import sys
 
 from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+
+def check_vtp(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    assert data.GetNumberOfPoints() > 0, "no points in " + path
+    for name in ("free_surface", "det_L", "lambda_min", "surface_normal"):
+        assert data.GetPointData().GetArray(name) is not None, name + " missing in " + path
+    fs = data.GetPointData().GetArray("free_surface")
+    surface = sum(fs.GetValue(i) for i in range(fs.GetNumberOfTuples()))
+    assert 0 < surface < data.GetNumberOfPoints(), surface
+    print("%s: %d particles, %d on the surface" % (path, data.GetNumberOfPoints(), surface))
 
 
 def main():
     vtp, png = sys.argv[1], sys.argv[2]
     for path in (vtp, png):
         assert os.path.isfile(path) and os.path.getsize(path) > 0, "missing " + path
+    check_vtp(vtp)
     reader = vtkPNGReader()
     reader.SetFileName(png)
     reader.Update()
@@ -30,4 +47,7 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # No sys.exit() on success: after rendering, SystemExit makes pvbatch abort (X error).
+    _rc = main()
+    if _rc:
+        sys.exit(_rc)

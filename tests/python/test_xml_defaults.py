@@ -49,4 +49,7 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # No sys.exit() on success: after rendering, SystemExit makes pvbatch abort (X error).
+    _rc = main()
+    if _rc:
+        sys.exit(_rc)
