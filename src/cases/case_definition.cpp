@@ -22,7 +22,20 @@ std::string num(double v) {
   return std::string(buf, res.ptr);
 }
 
-std::string vec(const Vec2& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "]"; }
+/// Four significant digits, for derived numbers such as limits.
+std::string approx(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 4);
+  return std::string(buf, res.ptr);
+}
+
+std::string vec(const Vec2& v) {
+  std::string out = "["; // appended piecewise: "[" + std::string&& trips GCC 12's -Wrestrict
+  out += num(v.x());
+  out += ", ";
+  out += num(v.y());
+  return out + "]";
+}
 
 [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) {
   throw std::invalid_argument(key + " = " + value + ": " + why);
@@ -120,13 +133,13 @@ void validateTimeStep(const CaseDefinition& d) {
     const double limit = d.time.viscous * h * h / d.physics.kinematic_viscosity;
     if (d.time.dt > limit)
       fail("time.dt", num(d.time.dt),
-           "exceeds the viscous limit time.viscous h^2 / nu = " + num(limit) + " s");
+           "exceeds the viscous limit time.viscous h^2 / nu = " + approx(limit) + " s");
   }
   if (d.physics.gravity && d.physics.gravity->norm() > 0.0) {
     const double limit = d.time.gravity * std::sqrt(h / d.physics.gravity->norm());
     if (d.time.dt > limit)
       fail("time.dt", num(d.time.dt),
-           "exceeds the gravity limit time.gravity sqrt(h / |g|) = " + num(limit) + " s");
+           "exceeds the gravity limit time.gravity sqrt(h / |g|) = " + approx(limit) + " s");
   }
 }
 

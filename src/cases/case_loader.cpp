@@ -3,10 +3,12 @@
 // section is read strictly into structs that start from their default member initialisers.
 #include "cases/case_loader.hpp"
 
+#include "cases/toml_text.hpp"
 #include "kernels/kernels.hpp"
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +21,9 @@ namespace {
 
 using toml::node;
 using toml::table;
+using toml_text::inlineText;
+using toml_text::numberText;
+using toml_text::writeTable;
 
 /// Accepted keys per table; "geometry.fluid[]" is an element of the fluid array.
 const std::map<std::string, std::vector<std::string>>& schema() {
@@ -53,72 +58,6 @@ std::string join(const std::vector<std::string>& words) {
   for (const auto& w : words)
     out += (out.empty() ? "" : ", ") + w;
   return out;
-}
-
-std::string numberText(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v); // shortest round-trip form
-  std::string s(buf, res.ptr);
-  if (s.find_first_of(".eEn") == std::string::npos) // keep it a TOML float ("inf" has an n)
-    s += ".0";
-  return s;
-}
-
-std::string quotedString(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\')
-      out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-/// A value in TOML syntax on one line: for messages and for the effective document.
-std::string inlineText(const node& n) {
-  if (const auto* t = n.as_table()) {
-    std::string out = "{ ";
-    bool first = true;
-    for (auto&& [k, v] : *t) {
-      out += (first ? "" : ", ") + std::string(k.str()) + " = " + inlineText(v);
-      first = false;
-    }
-    return out + (first ? "}" : " }");
-  }
-  if (const auto* a = n.as_array()) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < a->size(); ++i)
-      out += (i ? ", " : "") + inlineText(*a->get(i));
-    return out + "]";
-  }
-  if (const auto* f = n.as_floating_point())
-    return numberText(f->get());
-  if (const auto* s = n.as_string())
-    return quotedString(s->get());
-  std::ostringstream os; // integers, booleans, dates: toml++ prints them exactly
-  n.visit([&](auto&& v) { os << v; });
-  return os.str();
-}
-
-/// Writes tables as [sections] and everything else inline, so the output parses back.
-void writeTable(std::ostream& os, const table& t, const std::string& path) {
-  bool header = path.empty();
-  for (auto&& [k, v] : t) {
-    if (v.is_table())
-      continue;
-    if (!header) {
-      os << "\n[" << path << "]\n";
-      header = true;
-    }
-    os << k.str() << " = " << inlineText(v) << "\n";
-  }
-  for (auto&& [k, v] : t)
-    if (const auto* sub = v.as_table()) {
-      const std::string sub_path = path.empty() ? std::string(k.str()) : path + "." + std::string(k.str());
-      if (sub->empty())
-        os << "\n[" << sub_path << "]\n";
-      writeTable(os, *sub, sub_path);
-    }
 }
 
 /// Strict reading of one document: every accessor checks presence, type and names the
@@ -483,12 +422,16 @@ void readTimeAndOutput(const Reader& r, const table& root, CaseDefinition& d) {
 }
 
 std::string effectiveText(const table& root, const std::string& source, const CaseOverrides& o) {
+  auto oneLine = [](std::string s) { // a --set value may hold a line break
+    std::replace_if(s.begin(), s.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+    return s;
+  };
   std::ostringstream os;
-  os << "# The case as it was run: " << source << " with the command-line overrides applied.\n";
+  os << "# The case as it was run: " << oneLine(source) << " with the command-line overrides applied.\n";
   if (o.scheme_preset)
     os << "#   --scheme " << *o.scheme_preset << "\n";
   for (const auto& s : o.sets)
-    os << "#   --set " << s << "\n";
+    os << "#   --set " << oneLine(s) << "\n";
   if (o.until)
     os << "#   --until " << numberText(*o.until) << "\n";
   writeTable(os, root, "");
@@ -529,6 +472,11 @@ LoadedCase loadCaseText(std::string_view toml_text, const std::string& source_na
     const std::string msg = e.what();
     throw CaseError(source_name + ": " + msg + r.note(msg.substr(0, msg.find(' '))));
   }
+  // The copy keeps the case's name even when saved under another file name (case.toml).
+  if (!root.contains("case"))
+    root.insert("case", table{});
+  if (table* c = root.get("case")->as_table(); c && !c->contains("name"))
+    c->insert("name", d.name);
   out.effective_toml = effectiveText(root, source_name, overrides);
   return out;
 }

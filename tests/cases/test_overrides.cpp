@@ -121,3 +121,9 @@ TEST_CASE("the effective document records the overrides and reads back", "[cases
   CHECK(again.scheme.ppe.alpha == 0.02);
   CHECK(again.fluid.size() == 1);
 }
+
+TEST_CASE("the effective document keeps the case name under another file name", "[cases][overrides]") {
+  const LoadedCase c = loadCaseText(kCase, "cases/my_case.toml");
+  CHECK(c.definition.name == "my_case");
+  CHECK(loadCaseText(c.effective_toml, "out/my_case/case.toml").definition.name == "my_case");
+}
