@@ -1,4 +1,9 @@
 # The VTK-free numerical core.
+find_package(tomlplusplus REQUIRED)
+# SuiteSparse UMFPACK (Debian's libsuitesparse-dev ships no CMake config).
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+
 add_library(isph2_core STATIC
   particles/particle_set.cpp
   kernels/kernels.cpp
@@ -8,8 +13,27 @@ add_library(isph2_core STATIC
   operators/sph2_operators.cpp
   operators/point_cloud.cpp
   surface/free_surface.cpp
+  solver/scheme_settings.cpp
+  solver/initial_fields.cpp
+  solver/step_checks.cpp
+  solver/observables.cpp
+  solver/simulation.cpp
+  cases/scene_builder.cpp
+  pressure/linear_solver.cpp
+  pressure/ppe.cpp
+  physics/momentum.cpp
+  physics/shifting.cpp
+  cases/case_definition.cpp
+  cases/case_loader.cpp
 )
 add_library(ISPH2::core ALIAS isph2_core)
 target_include_directories(isph2_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(isph2_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(isph2_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
+                                  PRIVATE ${UMFPACK_LIBRARY})
+target_include_directories(isph2_core PRIVATE ${UMFPACK_INCLUDE_DIR})
 isph2_set_warnings(isph2_core)
+
+# HDF5 (H5Part) and CSV output: its own library so the numerical core needs no HDF5.
+add_subdirectory(io)
+# The isph2 command line.
+add_subdirectory(app)

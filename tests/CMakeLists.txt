@@ -1,6 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(cases)
 add_subdirectory(app)
 if(ISPH2_BUILD_VTK)

@@ -99,12 +99,15 @@ void searchOne(std::span<const Vec2> points, const CellIndex& index, double radi
 
 } // namespace
 
-NeighbourList findNeighbours(std::span<const Vec2> points, double radius) {
-  checkInput(points, radius);
+namespace {
+
+/// Rows for the first `rows` of `points` (the others are periodic images); neighbour k of
+/// the extended set is reported as image_of[k - rows] when k >= rows.
+NeighbourList searchRows(std::span<const Vec2> points, std::size_t rows, double radius,
+                         const std::vector<std::uint32_t>& image_of) {
   NeighbourList list;
-  const std::size_t n = points.size();
-  list.offsets.assign(n + 1, 0);
-  if (n == 0)
+  list.offsets.assign(rows + 1, 0);
+  if (rows == 0)
     return list;
   const CellIndex index = buildCellIndex(points, radius);
   const double radius2 = radius * radius;
@@ -115,6 +118,9 @@ NeighbourList findNeighbours(std::span<const Vec2> points, double radius) {
 #ifdef _OPENMP
   threads = omp_get_max_threads();
 #endif
+  const auto block = [rows, threads](int t) {
+    return rows * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+  };
   std::vector<std::vector<std::uint32_t>> buffers(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
   {
@@ -122,22 +128,23 @@ NeighbourList findNeighbours(std::span<const Vec2> points, double radius) {
 #ifdef _OPENMP
     t = omp_get_thread_num();
 #endif
-    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
-    const std::size_t end =
-        n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
     auto& buffer = buffers[static_cast<std::size_t>(t)];
-    buffer.reserve((end - begin) * 24);
-    for (std::size_t i = begin; i < end; ++i) {
+    buffer.reserve((block(t + 1) - block(t)) * 24);
+    for (std::size_t i = block(t); i < block(t + 1); ++i) {
+      const std::size_t first = buffer.size();
       searchOne(points, index, radius2, i, buffer);
+      if (!image_of.empty()) {
+        for (std::size_t k = first; k < buffer.size(); ++k)
+          if (buffer[k] >= rows)
+            buffer[k] = image_of[buffer[k] - rows];
+        std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(first), buffer.end());
+      }
       list.offsets[i + 1] = buffer.size(); // local count, made global below
     }
   }
   std::size_t base = 0;
   for (int t = 0; t < threads; ++t) {
-    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
-    const std::size_t end =
-        n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
-    for (std::size_t i = begin; i < end; ++i)
+    for (std::size_t i = block(t); i < block(t + 1); ++i)
       list.offsets[i + 1] += base;
     base += buffers[static_cast<std::size_t>(t)].size();
   }
@@ -145,6 +152,41 @@ NeighbourList findNeighbours(std::span<const Vec2> points, double radius) {
   for (auto& buffer : buffers)
     list.indices.insert(list.indices.end(), buffer.begin(), buffer.end());
   return list;
+}
+
+} // namespace
+
+NeighbourList findNeighbours(std::span<const Vec2> points, double radius) {
+  checkInput(points, radius);
+  return searchRows(points, points.size(), radius, {});
+}
+
+NeighbourList findNeighbours(std::span<const Vec2> points, double radius,
+                             const Periodicity& periodic) {
+  if (!periodic.any())
+    return findNeighbours(points, radius);
+  checkInput(points, radius);
+  const Vec2 length = periodic.hi - periodic.lo;
+  if ((periodic.x && length.x() < 2.0 * radius) || (periodic.y && length.y() < 2.0 * radius))
+    throw std::invalid_argument("neighbour search: the periodic box (" +
+                                std::to_string(length.x()) + " x " + std::to_string(length.y()) +
+                                ") must be at least twice the radius " + std::to_string(radius));
+  // Periodic images of the points that lie within the radius of the box.
+  std::vector<Vec2> extended(points.begin(), points.end());
+  std::vector<std::uint32_t> image_of;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int sx = -1; sx <= 1; ++sx)
+      for (int sy = -1; sy <= 1; ++sy) {
+        if ((sx == 0 && sy == 0) || (sx != 0 && !periodic.x) || (sy != 0 && !periodic.y))
+          continue;
+        const Vec2 image = points[i] + Vec2(sx * length.x(), sy * length.y());
+        if ((image.array() > (periodic.lo.array() - radius)).all() &&
+            (image.array() < (periodic.hi.array() + radius)).all()) {
+          extended.push_back(image);
+          image_of.push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+  return searchRows(extended, points.size(), radius, image_of);
 }
 
 NeighbourList findNeighboursBruteForce(std::span<const Vec2> points, double radius) {

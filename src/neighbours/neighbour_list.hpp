@@ -2,6 +2,7 @@
 // with OpenMP, and a brute-force reference for tests.
 #pragma once
 
+#include "neighbours/periodicity.hpp"
 #include "particles/particle_set.hpp"
 
 #include <cstddef>
@@ -28,6 +29,11 @@ struct NeighbourList {
 /// Cell-list search. Throws std::invalid_argument for a radius that is not positive and
 /// finite, a non-finite coordinate (naming the particle) or more than 2^32-1 points.
 NeighbourList findNeighbours(std::span<const Vec2> points, double radius);
+
+/// Periodic search: pairs across the periodic faces of the box are found as well (the
+/// index is the original particle's). The box must be at least twice the radius wide.
+NeighbourList findNeighbours(std::span<const Vec2> points, double radius,
+                             const Periodicity& periodic);
 
 /// O(N^2) reference search with the same contract, for tests.
 NeighbourList findNeighboursBruteForce(std::span<const Vec2> points, double radius);

@@ -44,7 +44,7 @@ void computePairs(std::span<const Vec2> positions, const K& kernel, Geometry& g)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto& nl = g.neighbours;
     for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-      const Vec2 rij = positions[nl.indices[k]] - positions[i];
+      const Vec2 rij = g.periodic.minimumImage(positions[nl.indices[k]] - positions[i]);
       const double r = rij.norm();
       g.r_ij[k] = rij;
       g.w_ij[k] = kernel.w(r);
@@ -80,13 +80,13 @@ void computeMomentMatrices(const GeometrySettings& settings, Geometry& g) {
 
 } // namespace
 
-Geometry buildGeometry(std::span<const Vec2> positions, std::span<const double> volume,
-                       NeighbourList neighbours, const Kernel& kernel,
-                       const GeometrySettings& settings) {
+void rebuildGeometry(Geometry& g, std::span<const Vec2> positions, std::span<const double> volume,
+                     NeighbourList neighbours, const Kernel& kernel,
+                     const GeometrySettings& settings, const Periodicity& periodic) {
   settings.validate();
   checkInputs(positions, volume, neighbours);
-  Geometry g;
   g.neighbours = std::move(neighbours);
+  g.periodic = periodic;
   g.h = std::visit([](const auto& k) { return k.h(); }, kernel);
   g.support = kernelSupport(kernel);
   const std::size_t n = positions.size(), pairs = g.neighbours.pairCount();
@@ -102,6 +102,13 @@ Geometry buildGeometry(std::span<const Vec2> positions, std::span<const double> 
   g.L_fallback.resize(n);
   std::visit([&](const auto& k) { computePairs(positions, k, g); }, kernel);
   computeMomentMatrices(settings, g);
+}
+
+Geometry buildGeometry(std::span<const Vec2> positions, std::span<const double> volume,
+                       NeighbourList neighbours, const Kernel& kernel,
+                       const GeometrySettings& settings) {
+  Geometry g;
+  rebuildGeometry(g, positions, volume, std::move(neighbours), kernel, settings);
   return g;
 }
 

@@ -5,6 +5,7 @@
 
 #include "kernels/kernels.hpp"
 #include "neighbours/neighbour_list.hpp"
+#include "neighbours/periodicity.hpp"
 #include "particles/particle_set.hpp"
 
 #include <Eigen/Core>
@@ -30,6 +31,7 @@ struct Geometry {
   NeighbourList neighbours;
   double h = 0.0;       ///< smoothing length [m]
   double support = 0.0; ///< kernel support radius [m]
+  Periodicity periodic; ///< pair vectors use the minimum image in periodic directions
 
   // Per pair, aligned with neighbours.indices (pair k of row i is (i, indices[k])).
   std::vector<Vec2> r_ij;             ///< r_j - r_i
@@ -55,6 +57,12 @@ struct Geometry {
 Geometry buildGeometry(std::span<const Vec2> positions, std::span<const double> volume,
                        NeighbourList neighbours, const Kernel& kernel,
                        const GeometrySettings& settings = {});
+
+/// Same as buildGeometry, but reuses the storage of an existing geometry (no reallocation
+/// when the particle and pair counts do not grow): the form for a time-stepping loop.
+void rebuildGeometry(Geometry& g, std::span<const Vec2> positions, std::span<const double> volume,
+                     NeighbourList neighbours, const Kernel& kernel,
+                     const GeometrySettings& settings = {}, const Periodicity& periodic = {});
 
 /// Convenience: neighbour search with the kernel's support, then buildGeometry.
 Geometry buildGeometry(std::span<const Vec2> positions, std::span<const double> volume,

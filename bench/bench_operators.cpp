@@ -1,0 +1,150 @@
+// Operator benchmark: error and cost per resolution per operator, one and two threads.
+// Prints the first column of the speed/accuracy table (README "Operator cost and accuracy").
+// Usage: isph2_bench_operators [max_n]   (default 400: up to 400 x 400 = 160,000 particles)
+#include "neighbours/neighbour_list.hpp"
+#include "operators/basic_operators.hpp"
+#include "operators/sph2_operators.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <numbers>
+#include <random>
+#include <vector>
+
+using namespace isph2;
+
+namespace {
+
+constexpr double two_pi = 2.0 * std::numbers::pi;
+
+std::vector<Vec2> perturbedLattice(int n, double perturbation) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-perturbation, perturbation);
+  const double dx = 1.0 / n;
+  std::vector<Vec2> points;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      points.emplace_back((i + 0.5 + u(rng)) * dx, (j + 0.5 + u(rng)) * dx);
+  return points;
+}
+
+/// Best of `repeats` wall-clock runs, in nanoseconds per particle.
+double nsPerParticle(std::size_t particles, int repeats, const std::function<void()>& work) {
+  double best = 1e300;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    const auto t1 = std::chrono::steady_clock::now();
+    best = std::min(best, std::chrono::duration<double, std::nano>(t1 - t0).count());
+  }
+  return best / static_cast<double>(particles);
+}
+
+struct Costs {
+  double search, geometry, sph2_geometry, hessian, stencil, corrected, morris;
+};
+
+Costs measureCosts(const std::vector<Vec2>& points, double dx, int repeats) {
+  const std::vector<double> volume(points.size(), dx * dx);
+  const Kernel kernel = makeKernel("wendland_c2", 1.3 * dx);
+  const double support = kernelSupport(kernel);
+  std::vector<double> phi(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    phi[i] = std::sin(two_pi * points[i].x()) * std::cos(two_pi * points[i].y());
+  const std::size_t n = points.size();
+  Costs c{};
+  c.search = nsPerParticle(n, repeats, [&] { (void)findNeighbours(points, support); });
+  const NeighbourList list = findNeighbours(points, support);
+  // Steady state of a time loop: the geometry's storage is reused (rebuildGeometry).
+  Geometry g = buildGeometry(points, volume, list, kernel);
+  c.geometry = nsPerParticle(n, repeats, [&] { rebuildGeometry(g, points, volume, list, kernel); });
+  c.sph2_geometry = nsPerParticle(n, repeats, [&] { (void)buildSph2Geometry(g); });
+  const Sph2Geometry s = buildSph2Geometry(g);
+  c.hessian = nsPerParticle(n, repeats, [&] { (void)sph2Derivatives(g, s, phi); });
+  c.stencil = nsPerParticle(n, repeats, [&] { (void)ppeStencilSph2(g, s); });
+  c.corrected = nsPerParticle(n, repeats, [&] { (void)gradientCorrected(g, phi); });
+  c.morris = nsPerParticle(n, repeats, [&] { (void)laplacianMorris(g, phi); });
+  return c;
+}
+
+struct Errors {
+  double grad_standard, grad_corrected, grad_sph2, lap_sph2, lap_morris;
+};
+
+Errors measureErrors(const std::vector<Vec2>& points, double dx) {
+  const std::vector<double> volume(points.size(), dx * dx);
+  const Geometry g = buildGeometry(points, volume, makeKernel("wendland_c2", 1.3 * dx));
+  const Sph2Geometry s = buildSph2Geometry(g);
+  std::vector<double> phi(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    phi[i] = std::sin(two_pi * points[i].x()) * std::cos(two_pi * points[i].y());
+  const auto gs = gradientStandard(g, phi), gc = gradientCorrected(g, phi);
+  const auto d = sph2Derivatives(g, s, phi);
+  const auto lm = laplacianMorris(g, phi);
+  double e[5] = {}, ref_g = 0, ref_l = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec2& r = points[i];
+    if (r.minCoeff() < 0.25 || r.maxCoeff() > 0.75)
+      continue;
+    const double sx = std::sin(two_pi * r.x()), cx = std::cos(two_pi * r.x());
+    const double sy = std::sin(two_pi * r.y()), cy = std::cos(two_pi * r.y());
+    const Vec2 grad = two_pi * Vec2(cx * cy, -sx * sy);
+    const double lap = -2.0 * two_pi * two_pi * sx * cy;
+    e[0] += (gs[i] - grad).squaredNorm();
+    e[1] += (gc[i] - grad).squaredNorm();
+    e[2] += (d.gradient[i] - grad).squaredNorm();
+    e[3] += std::pow(d.laplacian[i] - lap, 2);
+    e[4] += std::pow(lm[i] - lap, 2);
+    ref_g += grad.squaredNorm();
+    ref_l += lap * lap;
+  }
+  return {std::sqrt(e[0] / ref_g), std::sqrt(e[1] / ref_g), std::sqrt(e[2] / ref_g),
+          std::sqrt(e[3] / ref_l), std::sqrt(e[4] / ref_l)};
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const int max_n = argc > 1 ? std::atoi(argv[1]) : 400;
+  const int max_threads = std::min(2, omp_get_num_procs());
+  std::printf("isph2 operator benchmark: f = sin(2 pi x) cos(2 pi y) on [0,1]^2, Wendland C2, "
+              "h = 1.3 dx, perturbation +-0.25 dx\n");
+  std::printf("RMS relative errors on [0.25, 0.75]^2; costs in ns per particle (best of 5), "
+              "1 thread and %d threads\n\n",
+              max_threads);
+  std::printf("%8s %8s | %9s %9s %9s %9s %9s\n", "n", "dx", "grad std", "grad corr",
+              "grad sph2", "lap sph2", "lap Morris");
+  for (int n = 50; n <= max_n; n *= 2) {
+    const auto points = perturbedLattice(n, 0.25);
+    const Errors e = measureErrors(points, 1.0 / n);
+    std::printf("%8zu %8.5f | %9.2e %9.2e %9.2e %9.2e %9.2e\n", points.size(), 1.0 / n,
+                e.grad_standard, e.grad_corrected, e.grad_sph2, e.lap_sph2, e.lap_morris);
+  }
+  std::printf("\n%8s %7s | %8s %8s %8s %8s %8s %8s %8s\n", "n", "threads", "search", "L_i+pairs",
+              "M_i", "Hessian", "stencil", "corrgrad", "Morris");
+  for (int n = 50; n <= max_n; n *= 2) {
+    const auto points = perturbedLattice(n, 0.25);
+    Costs one{};
+    for (int threads = 1; threads <= max_threads; ++threads) {
+      omp_set_num_threads(threads);
+      const Costs c = measureCosts(points, 1.0 / n, 5);
+      if (threads == 1)
+        one = c;
+      std::printf("%8zu %7d | %8.0f %8.0f %8.0f %8.0f %8.0f %8.0f %8.0f\n", points.size(),
+                  threads, c.search, c.geometry, c.sph2_geometry, c.hessian, c.stencil,
+                  c.corrected, c.morris);
+      if (threads > 1)
+        std::printf("%8s %7s | %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f\n", "", "speed-up",
+                    one.search / c.search, one.geometry / c.geometry,
+                    one.sph2_geometry / c.sph2_geometry, one.hessian / c.hessian,
+                    one.stencil / c.stencil, one.corrected / c.corrected, one.morris / c.morris);
+    }
+  }
+  return 0;
+}

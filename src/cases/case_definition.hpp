@@ -1,0 +1,65 @@
+// A scene as the solver sees it, independent of the file format it came from. The TOML
+// loader (case_loader.hpp) fills it; buildParticles (scene_builder.hpp) makes particles.
+#pragma once
+
+#include "neighbours/periodicity.hpp"
+#include "solver/scheme_settings.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace isph2 {
+
+/// A rectangle of fluid particles [origin, origin + size], filled on a dx lattice.
+struct FluidBlock {
+  Vec2 origin = Vec2::Zero();
+  Vec2 size = Vec2::Zero();
+};
+
+/// An open-topped tank: walls at x = 0 and x = width, floor at y = 0, walls up to height.
+/// Each wall is one layer of wall particles (PPE unknowns) and dummy layers behind it,
+/// enough to cover the kernel support.
+struct Tank {
+  double width = 0.0;
+  double height = 0.0;
+};
+
+enum class InitialVelocity { Rest, RigidRotation, TaylorGreen };
+enum class InitialPressure { Zero, Hydrostatic, RotatingSquareSeries, TaylorGreen };
+/// Which observables the case records (observables.csv).
+enum class ObservableSet { None, Hydrostatic, DamBreak, RotatingSquare, TaylorGreen };
+
+struct InitialConditions {
+  InitialVelocity velocity = InitialVelocity::Rest;
+  InitialPressure pressure = InitialPressure::Zero;
+  double omega = 0.0;  ///< rigid rotation [rad/s], about the centroid of the fluid
+  double speed = 0.0;  ///< Taylor-Green velocity amplitude U [m/s]
+};
+
+struct OutputSettings {
+  double interval = 0.01; ///< simulated seconds between particle outputs
+  double diagnostics_interval = 0.0; ///< 0: every step
+};
+
+struct CaseDefinition {
+  std::string name;        ///< case name (file stem by default)
+  std::string source_file; ///< the file it was read from, for messages
+  double dx = 0.0;         ///< particle spacing [m]
+  std::optional<Tank> tank;
+  std::vector<FluidBlock> fluid;
+  Periodicity periodic;
+  /// Particles outside [domain_lo, domain_hi] have left the domain (a numerical failure).
+  Vec2 domain_lo = Vec2::Zero();
+  Vec2 domain_hi = Vec2::Zero();
+  InitialConditions initial;
+  PhysicsSettings physics;
+  SchemeSettings scheme;
+  TimeSettings time;
+  OutputSettings output;
+  ObservableSet observables = ObservableSet::None;
+  /// Throws std::invalid_argument naming the key and value (e.g. "resolution.dx = -1").
+  void validate() const;
+};
+
+} // namespace isph2

@@ -1,0 +1,122 @@
+#include "cases/scene_builder.hpp"
+
+#include "kernels/kernels.hpp"
+#include "neighbours/neighbour_list.hpp"
+#include "solver/initial_fields.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace isph2 {
+
+ParticleCounts countKinds(const ParticleSet& particles) {
+  ParticleCounts c;
+  for (Kind k : particles.kind) {
+    c.fluid += k == Kind::Fluid;
+    c.wall += k == Kind::Wall;
+    c.dummy += k == Kind::Dummy;
+    c.piston += k == Kind::Piston;
+  }
+  return c;
+}
+
+namespace {
+
+int cellsIn(double length, double dx) { return static_cast<int>(std::lround(length / dx)); }
+
+void addFluidBlocks(const CaseDefinition& def, ParticleSet& p) {
+  const double rho = def.physics.density, m = rho * def.dx * def.dx;
+  for (const FluidBlock& b : def.fluid) {
+    const int nx = cellsIn(b.size.x(), def.dx), ny = cellsIn(b.size.y(), def.dx);
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j)
+        p.add(b.origin + def.dx * Vec2(i + 0.5, j + 0.5), Kind::Fluid, m, rho);
+  }
+}
+
+/// Layers outside the fluid region: layer 0 is the wall (PPE unknowns), the others dummy
+/// particles. ceil(support / dx) layers let a wall particle's support be filled too.
+void addTank(const CaseDefinition& def, ParticleSet& p) {
+  const Tank& tank = *def.tank;
+  const double support = kernelSupport(makeKernel(def.scheme.kernel, def.scheme.h_over_dx * def.dx));
+  const int layers = static_cast<int>(std::ceil(support / def.dx - 1e-9));
+  const int nx = cellsIn(tank.width, def.dx), ny = cellsIn(tank.height, def.dx);
+  const double rho = def.physics.density, m = rho * def.dx * def.dx;
+  for (int i = -layers; i < nx + layers; ++i)
+    for (int j = -layers; j < ny; ++j) {
+      const int layer_x = i < 0 ? -i - 1 : (i >= nx ? i - nx : -1);
+      const int layer_y = j < 0 ? -j - 1 : -1;
+      const int layer = std::max(layer_x, layer_y);
+      if (layer < 0)
+        continue; // inside the tank
+      p.add(def.dx * Vec2(i + 0.5, j + 0.5), layer == 0 ? Kind::Wall : Kind::Dummy, m, rho);
+    }
+}
+
+void checkFluidInsideTank(const CaseDefinition& def, const ParticleSet& p) {
+  if (!def.tank)
+    return;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid)
+      continue;
+    const Vec2& r = p.position[i];
+    if (r.x() < 0.0 || r.x() > def.tank->width || r.y() < 0.0)
+      throw std::invalid_argument("geometry.fluid: a fluid particle at (" + std::to_string(r.x()) +
+                                  ", " + std::to_string(r.y()) + ") lies outside the tank");
+  }
+}
+
+} // namespace
+
+ParticleSet buildParticles(const CaseDefinition& def) {
+  def.validate();
+  ParticleSet p;
+  addFluidBlocks(def, p);
+  if (countKinds(p).fluid == 0)
+    throw std::invalid_argument("geometry.fluid: the fluid blocks hold no particle at dx = " +
+                                std::to_string(def.dx));
+  checkFluidInsideTank(def, p);
+  if (def.tank)
+    addTank(def, p);
+  setInitialFields(def, p);
+  p.dt = def.time.dt;
+  p.checkConsistent();
+  return p;
+}
+
+std::vector<std::int64_t> dummyMirrors(const ParticleSet& p) {
+  std::vector<std::int64_t> mirror(p.size(), -1);
+  std::vector<Vec2> boundary;
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Wall || p.kind[i] == Kind::Dummy) {
+      boundary.push_back(p.position[i]);
+      index.push_back(i);
+    }
+  if (boundary.empty())
+    return mirror;
+  // A dummy's wall particle lies within a few spacings: search a generous radius once.
+  double spacing = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.volume[i] > 0.0)
+      spacing = std::min(spacing, std::sqrt(p.volume[i]));
+  const NeighbourList nl = findNeighbours(boundary, 6.0 * spacing);
+  for (std::size_t a = 0; a < boundary.size(); ++a) {
+    if (p.kind[index[a]] != Kind::Dummy)
+      continue;
+    double best = std::numeric_limits<double>::max();
+    for (std::uint32_t b : nl.row(a)) {
+      const double d = (boundary[b] - boundary[a]).squaredNorm();
+      if (p.kind[index[b]] == Kind::Wall && d < best) {
+        best = d;
+        mirror[index[a]] = static_cast<std::int64_t>(index[b]);
+      }
+    }
+  }
+  return mirror;
+}
+
+} // namespace isph2

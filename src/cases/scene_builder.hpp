@@ -1,0 +1,28 @@
+// Particles of a case: fluid blocks, tank walls with dummy layers, initial conditions.
+#pragma once
+
+#include "cases/case_definition.hpp"
+#include "particles/particle_set.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace isph2 {
+
+/// Particle counts per kind, for `isph2 info` and the VTK source.
+struct ParticleCounts {
+  std::size_t fluid = 0, wall = 0, dummy = 0, piston = 0;
+  std::size_t total() const { return fluid + wall + dummy + piston; }
+};
+
+ParticleCounts countKinds(const ParticleSet& particles);
+
+/// Builds the initial particle set. Throws std::invalid_argument (naming the key) when the
+/// definition yields no fluid particle or places fluid outside the tank.
+ParticleSet buildParticles(const CaseDefinition& definition);
+
+/// For every dummy particle, the wall particle whose pressure it takes (index into the set);
+/// -1 for other kinds. Computed from positions: the nearest wall particle.
+std::vector<std::int64_t> dummyMirrors(const ParticleSet& particles);
+
+} // namespace isph2

@@ -1,0 +1,111 @@
+#include "physics/momentum.hpp"
+
+#include "operators/basic_operators.hpp"
+
+#include <stdexcept>
+
+namespace isph2 {
+namespace {
+
+std::vector<double> component(std::span<const Vec2> v, int c) {
+  std::vector<double> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out[i] = v[i][c];
+  return out;
+}
+
+/// Morris Laplacian of v over fluid neighbours only (free-slip walls).
+Vec2 fluidOnlyMorris(const Geometry& g, std::span<const Vec2> v, std::span<const Kind> kind,
+                     std::size_t i, double eta2) {
+  Vec2 sum = Vec2::Zero();
+  for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+    const std::uint32_t j = g.neighbours.indices[k];
+    if (kind[j] == Kind::Fluid)
+      sum += 2.0 * g.volume[j] * g.r_ij[k].dot(g.grad_w[k]) /
+             (g.r_ij[k].squaredNorm() + eta2) * (v[j] - v[i]);
+  }
+  return sum;
+}
+
+} // namespace
+
+std::vector<Vec2> viscousAcceleration(const Geometry& g, const Sph2Geometry* sph2,
+                                      ViscousLaplacian laplacian, double nu, bool no_slip,
+                                      std::span<const Vec2> v, std::span<const Kind> kind) {
+  const std::size_t n = g.particleCount();
+  std::vector<Vec2> a(n, Vec2::Zero());
+  if (!no_slip) {
+    const double eta2 = 0.01 * g.h * g.h;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
+      if (kind[i] == Kind::Fluid)
+        a[i] = nu * fluidOnlyMorris(g, v, kind, static_cast<std::size_t>(i), eta2);
+    return a;
+  }
+  for (int c = 0; c < 2; ++c) {
+    const std::vector<double> vc = component(v, c);
+    std::vector<double> lap;
+    if (laplacian == ViscousLaplacian::Sph2) {
+      if (!sph2)
+        throw std::logic_error("viscousAcceleration: SPH(2) Laplacian without SPH(2) geometry");
+      lap = laplacianSph2(g, *sph2, vc);
+    } else {
+      lap = laplacianMorris(g, vc);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (kind[i] == Kind::Fluid)
+        a[i][c] = nu * lap[i];
+  }
+  return a;
+}
+
+std::vector<Vec2> pressureGradient(const Geometry& g, const Sph2Geometry* sph2,
+                                   PressureGradientForm form, GradientKernel kernel,
+                                   std::span<const double> p, std::span<const double> mass,
+                                   std::span<const double> density) {
+  if (form == PressureGradientForm::Difference) {
+    switch (kernel) {
+    case GradientKernel::Standard: return gradientStandard(g, p);
+    case GradientKernel::Corrected: return gradientCorrected(g, p);
+    case GradientKernel::Sph2:
+      if (!sph2)
+        throw std::logic_error("pressureGradient: SPH(2) gradient without SPH(2) geometry");
+      return sph2Derivatives(g, *sph2, p).gradient;
+    }
+  }
+  const std::size_t n = g.particleCount();
+  std::vector<Vec2> out(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+    Vec2 sum = Vec2::Zero();
+    const double pi_term = p[i] / (density[i] * density[i]);
+    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+      const std::uint32_t j = g.neighbours.indices[k];
+      sum += mass[j] * (pi_term + p[j] / (density[j] * density[j])) * g.grad_w[k];
+    }
+    out[i] = density[i] * sum;
+  }
+  return out;
+}
+
+std::vector<Vec2> xsphCorrection(const Geometry& g, double epsilon, std::span<const Vec2> v,
+                                 std::span<const double> mass, std::span<const double> density,
+                                 std::span<const Kind> kind) {
+  const std::size_t n = g.particleCount();
+  std::vector<Vec2> out(n, Vec2::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+    if (kind[i] != Kind::Fluid)
+      continue;
+    Vec2 sum = Vec2::Zero();
+    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+      const std::uint32_t j = g.neighbours.indices[k];
+      if (kind[j] == Kind::Fluid)
+        sum += 2.0 * mass[j] / (density[i] + density[j]) * g.w_ij[k] * (v[j] - v[i]);
+    }
+    out[i] = epsilon * sum;
+  }
+  return out;
+}
+
+} // namespace isph2

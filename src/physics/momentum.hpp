@@ -1,0 +1,35 @@
+// Momentum-equation terms: viscous acceleration, pressure gradient (both forms of METHOD.md
+// 1.10) and the XSPH advection correction (paper eq. 9).
+#pragma once
+
+#include "operators/sph2_operators.hpp"
+#include "solver/scheme_settings.hpp"
+
+#include <span>
+#include <vector>
+
+namespace isph2 {
+
+/// nu lap v at fluid particles (0 elsewhere). No-slip: wall and dummy velocities (zero for
+/// fixed walls) enter the chosen Laplacian. Free-slip: a Morris Laplacian over fluid
+/// neighbours only, so walls exert no shear. `sph2` is needed for ViscousLaplacian::Sph2.
+std::vector<Vec2> viscousAcceleration(const Geometry& g, const Sph2Geometry* sph2,
+                                      ViscousLaplacian laplacian, double nu, bool no_slip,
+                                      std::span<const Vec2> v, std::span<const Kind> kind);
+
+/// grad p at every particle.
+/// Difference (eq. 10): sum_j V_j (p_j - p_i) K_ij with K the standard or corrected kernel
+/// gradient, or the SPH(2) gradient (which needs `sph2`).
+/// Symmetric (eqs. 11-12): rho_i sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad w_ij.
+std::vector<Vec2> pressureGradient(const Geometry& g, const Sph2Geometry* sph2,
+                                   PressureGradientForm form, GradientKernel kernel,
+                                   std::span<const double> p, std::span<const double> mass,
+                                   std::span<const double> density);
+
+/// XSPH: eps sum_j 2 m_j / (rho_i + rho_j) (v_j - v_i) w_ij over fluid neighbours, at fluid
+/// particles (added to the advection velocity).
+std::vector<Vec2> xsphCorrection(const Geometry& g, double epsilon, std::span<const Vec2> v,
+                                 std::span<const double> mass, std::span<const double> density,
+                                 std::span<const Kind> kind);
+
+} // namespace isph2

@@ -1,0 +1,104 @@
+#include "pressure/linear_solver.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/UmfPackSupport>
+
+#include <cmath>
+
+namespace isph2 {
+namespace {
+
+/// The residual every back-end reports, measured the same way.
+SolveReport finalReport(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
+                        int iterations, double tolerance) {
+  SolveReport r;
+  r.iterations = iterations;
+  const double bnorm = b.norm();
+  r.residual = bnorm > 0.0 ? (b - A * x).norm() / bnorm : (A * x).norm();
+  r.converged = std::isfinite(r.residual) && r.residual <= tolerance;
+  if (!r.converged)
+    r.message = "relative residual " + std::to_string(r.residual) + " after " +
+                std::to_string(iterations) + " iterations (tolerance " +
+                std::to_string(tolerance) + ")";
+  return r;
+}
+
+template <class Preconditioner>
+class EigenBicgstab final : public LinearSolver {
+public:
+  explicit EigenBicgstab(const LinearSolverSettings& s, std::string name)
+      : settings_(s), name_(std::move(name)) {
+    solver_.setTolerance(s.tolerance);
+    solver_.setMaxIterations(s.max_iterations);
+    if constexpr (std::is_same_v<Preconditioner, Eigen::IncompleteLUT<double, int>>) {
+      solver_.preconditioner().setDroptol(s.ilut_drop_tolerance);
+      solver_.preconditioner().setFillfactor(s.ilut_fill_factor);
+    }
+  }
+  void compute(const SparseMatrix& A) override {
+    A_ = &A;
+    solver_.compute(A);
+  }
+  SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (solver_.info() != Eigen::Success) {
+      SolveReport r;
+      r.message = "preconditioner could not be built (zero pivot?)";
+      return r;
+    }
+    if (!settings_.warm_start || x.size() != b.size())
+      x = Eigen::VectorXd::Zero(b.size());
+    x = solver_.solveWithGuess(b, x);
+    return finalReport(*A_, b, x, static_cast<int>(solver_.iterations()), settings_.tolerance);
+  }
+  std::string name() const override { return name_; }
+
+private:
+  LinearSolverSettings settings_;
+  std::string name_;
+  const SparseMatrix* A_ = nullptr;
+  Eigen::BiCGSTAB<SparseMatrix, Preconditioner> solver_;
+};
+
+class Umfpack final : public LinearSolver {
+public:
+  explicit Umfpack(const LinearSolverSettings& s) : settings_(s) {}
+  void compute(const SparseMatrix& A) override {
+    A_ = &A;
+    column_major_ = A; // UMFPACK takes compressed columns
+    solver_.compute(column_major_);
+  }
+  SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (solver_.info() != Eigen::Success) {
+      SolveReport r;
+      r.message = "UMFPACK factorisation failed (singular matrix?)";
+      return r;
+    }
+    x = solver_.solve(b);
+    return finalReport(*A_, b, x, 1, settings_.tolerance);
+  }
+  std::string name() const override { return "umfpack"; }
+
+private:
+  LinearSolverSettings settings_;
+  const SparseMatrix* A_ = nullptr;
+  Eigen::SparseMatrix<double, Eigen::ColMajor, int> column_major_;
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double, Eigen::ColMajor, int>> solver_;
+};
+
+} // namespace
+
+std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& settings) {
+  settings.validate();
+  switch (settings.kind) {
+  case LinearSolverKind::BicgstabIlut:
+    return std::make_unique<EigenBicgstab<Eigen::IncompleteLUT<double, int>>>(settings,
+                                                                               "bicgstab_ilut");
+  case LinearSolverKind::BicgstabDiagonal:
+    return std::make_unique<EigenBicgstab<Eigen::DiagonalPreconditioner<double>>>(
+        settings, "bicgstab_diagonal");
+  case LinearSolverKind::Umfpack: return std::make_unique<Umfpack>(settings);
+  }
+  return nullptr;
+}
+
+} // namespace isph2

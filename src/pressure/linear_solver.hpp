@@ -1,0 +1,37 @@
+// Sparse linear solvers behind one interface shaped like Eigen's: compute(matrix) once per
+// matrix, solve(rhs, x) with x the initial guess on entry (warm start) and the solution on
+// exit. A solve that does not converge is reported, never asserted away.
+#pragma once
+
+#include "solver/scheme_settings.hpp"
+
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <string>
+
+namespace isph2 {
+
+/// Row-major: Eigen's iterative solvers multiply row-major matrices with OpenMP.
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+struct SolveReport {
+  int iterations = 0;
+  double residual = 0.0; ///< |b - A x| / |b|, recomputed after the solve (0 when b = 0)
+  bool converged = false;
+  std::string message;   ///< why it did not converge (empty when it did)
+};
+
+class LinearSolver {
+public:
+  virtual ~LinearSolver() = default;
+  /// Factorises or builds the preconditioner. Failure is reported by the next solve().
+  virtual void compute(const SparseMatrix& A) = 0;
+  virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  virtual std::string name() const = 0;
+};
+
+/// Eigen BiCGSTAB with IncompleteLUT or a diagonal preconditioner, or SuiteSparse UMFPACK.
+std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& settings);
+
+} // namespace isph2

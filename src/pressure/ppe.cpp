@@ -1,0 +1,111 @@
+#include "pressure/ppe.hpp"
+
+#include <stdexcept>
+
+namespace isph2 {
+namespace {
+
+/// Hydrostatic offset of a dummy particle j relative to its wall particle w.
+double hydrostaticOffset(const PpeInputs& in, std::size_t j, std::size_t w) {
+  return in.gravity ? in.density * in.gravity->dot(in.position[j] - in.position[w]) : 0.0;
+}
+
+void assignRoles(const Geometry& g, const PpeInputs& in, PpeSystem& s) {
+  const std::size_t n = g.particleCount();
+  s.role.assign(n, PpeRole::Dirichlet);
+  s.row_of.assign(n, -1);
+  s.particle_of.clear();
+  bool any_dirichlet = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in.kind[i] == Kind::Dummy) {
+      s.role[i] = PpeRole::Mirrored;
+      continue;
+    }
+    bool unknown = !in.free_surface[i];
+    if (unknown && (in.kind[i] == Kind::Wall || in.kind[i] == Kind::Piston)) {
+      // A wall particle with no fluid in its support has nothing to push: p = 0.
+      unknown = false;
+      for (std::uint32_t j : g.neighbours.row(i))
+        unknown = unknown || in.kind[j] == Kind::Fluid;
+    }
+    if (unknown) {
+      s.role[i] = PpeRole::Unknown;
+      s.row_of[i] = static_cast<std::int64_t>(s.particle_of.size());
+      s.particle_of.push_back(static_cast<std::uint32_t>(i));
+    } else {
+      any_dirichlet = true;
+    }
+  }
+  s.pinned = !any_dirichlet && !s.particle_of.empty();
+}
+
+} // namespace
+
+void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
+                 std::span<const double> source, PpeSystem& s) {
+  if (source.size() != g.particleCount() || in.kind.size() != g.particleCount())
+    throw std::invalid_argument("assemblePpe: arrays do not match the particle count");
+  assignRoles(g, in, s);
+  const auto rows = static_cast<Eigen::Index>(s.particle_of.size());
+  s.b.resize(rows);
+  std::vector<Eigen::Triplet<double, int>> triplets;
+  triplets.reserve(g.neighbours.pairCount() + static_cast<std::size_t>(rows));
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const std::size_t i = s.particle_of[static_cast<std::size_t>(r)];
+    if (s.pinned && r == 0) {
+      triplets.emplace_back(0, 0, 1.0);
+      s.b[0] = 0.0;
+      continue;
+    }
+    // lap p_i = sum_j c_ij (p_j - p_i) = source_i, written as -lap p_i = -source_i.
+    double diagonal = 0.0, rhs = -source[i];
+    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+      const std::size_t j = g.neighbours.indices[k];
+      const double c = stencil.c[k];
+      diagonal += c;
+      std::size_t target = j;
+      if (s.role[j] == PpeRole::Mirrored) {
+        const std::int64_t w = in.mirror[j];
+        if (w < 0)
+          throw std::logic_error("assemblePpe: dummy particle " + std::to_string(j) +
+                                 " has no wall particle");
+        rhs += c * hydrostaticOffset(in, j, static_cast<std::size_t>(w));
+        target = static_cast<std::size_t>(w);
+      }
+      if (s.role[target] == PpeRole::Unknown)
+        triplets.emplace_back(static_cast<int>(r), static_cast<int>(s.row_of[target]), -c);
+    }
+    triplets.emplace_back(static_cast<int>(r), static_cast<int>(r), diagonal);
+    s.b[r] = rhs;
+  }
+  s.A.resize(rows, rows);
+  s.A.setFromTriplets(triplets.begin(), triplets.end()); // duplicates are summed
+}
+
+void scatterPressure(const PpeSystem& s, const PpeInputs& in, const Eigen::VectorXd& x,
+                     std::span<double> pressure) {
+  double mean = 0.0;
+  if (s.pinned && x.size() > 0)
+    mean = x.mean();
+  for (std::size_t i = 0; i < pressure.size(); ++i)
+    if (s.role[i] == PpeRole::Unknown)
+      pressure[i] = x[s.row_of[i]] - mean;
+    else if (s.role[i] == PpeRole::Dirichlet)
+      pressure[i] = 0.0;
+  for (std::size_t j = 0; j < pressure.size(); ++j)
+    if (s.role[j] == PpeRole::Mirrored) {
+      const auto w = static_cast<std::size_t>(in.mirror[j]);
+      pressure[j] = pressure[w] + hydrostaticOffset(in, j, w);
+    }
+}
+
+Eigen::VectorXd gatherPressure(const PpeSystem& s, std::span<const double> pressure) {
+  Eigen::VectorXd x(static_cast<Eigen::Index>(s.particle_of.size()));
+  for (std::size_t r = 0; r < s.particle_of.size(); ++r)
+    x[static_cast<Eigen::Index>(r)] = pressure[s.particle_of[r]];
+  if (s.pinned && x.size() > 0)
+    x.array() -= x[0]; // the pinned row holds p = 0
+  return x;
+}
+
+} // namespace isph2

@@ -1,0 +1,55 @@
+// Assembly of the pressure Poisson equation lap p = s (METHOD.md 3.3) from a Laplacian
+// stencil: Dirichlet p = 0 on free-surface particles, fluid and wall particles as unknowns,
+// dummy particles eliminated through p_dummy = p_wall + rho0 g . (r_dummy - r_wall).
+#pragma once
+
+#include "operators/sph2_operators.hpp"
+#include "pressure/linear_solver.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace isph2 {
+
+/// Role of a particle in the PPE. in.free_surface flags fluid and wall particles alike.
+enum class PpeRole : std::uint8_t {
+  Unknown,   ///< a row of the system (interior fluid, submerged wall with fluid neighbours)
+  Dirichlet, ///< p = 0 (flagged free surface, fluid or wall; wall with no fluid neighbour)
+  Mirrored,  ///< dummy particle: its wall particle's pressure plus the hydrostatic part
+};
+
+struct PpeInputs {
+  std::span<const Kind> kind;
+  std::span<const std::uint8_t> free_surface;
+  std::span<const std::int64_t> mirror; ///< per particle: wall particle of a dummy, else -1
+  std::span<const Vec2> position;
+  std::optional<Vec2> gravity;
+  double density = 1000.0;
+};
+
+struct PpeSystem {
+  SparseMatrix A;   ///< -lap (positive diagonal), unknowns only
+  Eigen::VectorXd b; ///< -source plus the dummy particles' hydrostatic parts
+  std::vector<PpeRole> role;
+  std::vector<std::int64_t> row_of;        ///< per particle: its row, or -1
+  std::vector<std::uint32_t> particle_of;  ///< per row: its particle
+  bool pinned = false; ///< no Dirichlet condition anywhere (periodic): row 0 pinned to p = 0
+};
+
+/// Assembles A p = b for lap p = source (source per particle). Reuses `system`'s storage.
+void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
+                 std::span<const double> source, PpeSystem& system);
+
+/// Pressures of all particles from the solution x: unknowns from x, Dirichlet 0, dummies
+/// from their wall particle. A pinned (periodic) system is shifted to zero mean.
+void scatterPressure(const PpeSystem& system, const PpeInputs& in, const Eigen::VectorXd& x,
+                     std::span<double> pressure);
+
+/// The initial guess for the unknowns from the current pressures (warm start).
+Eigen::VectorXd gatherPressure(const PpeSystem& system, std::span<const double> pressure);
+
+} // namespace isph2

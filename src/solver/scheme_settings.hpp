@@ -1,0 +1,122 @@
+// Scheme settings: which operator, form, detector, solver and physics a run uses. A plain
+// struct per part, with defaults and validate(). The stepper is built from them once; inner
+// loops never branch on a string. The presets isph2() and conventional() are just settings
+// (METHOD.md section 3, table "Scheme presets").
+#pragma once
+
+#include "operators/geometry.hpp"
+#include "operators/sph2_operators.hpp"
+#include "surface/free_surface.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace isph2 {
+
+enum class PpeLaplacian { Sph2, Morris };
+enum class DivergenceForm { Standard, Corrected, NearSurface };
+enum class PressureGradientForm { Difference, Symmetric };
+/// Kernel gradient used by the difference-form pressure gradient (eq. 10).
+enum class GradientKernel { Standard, Corrected, Sph2 };
+enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack };
+/// Laplacian of velocity in the viscous term.
+enum class ViscousLaplacian { Sph2, Morris };
+
+/// Parse / print the names used in case files and on the command line. parse* throw
+/// std::invalid_argument naming the value and listing the accepted names.
+PpeLaplacian parsePpeLaplacian(std::string_view s);
+DivergenceForm parseDivergenceForm(std::string_view s);
+PressureGradientForm parsePressureGradientForm(std::string_view s);
+GradientKernel parseGradientKernel(std::string_view s);
+LinearSolverKind parseLinearSolverKind(std::string_view s);
+ViscousLaplacian parseViscousLaplacian(std::string_view s);
+std::string name(PpeLaplacian v);
+std::string name(DivergenceForm v);
+std::string name(PressureGradientForm v);
+std::string name(GradientKernel v);
+std::string name(LinearSolverKind v);
+std::string name(ViscousLaplacian v);
+
+struct PpeSettings {
+  PpeLaplacian laplacian = PpeLaplacian::Sph2;
+  DivergenceForm divergence = DivergenceForm::NearSurface;
+  double near_surface_det = 0.8; ///< det L at or below which NearSurface uses the standard form
+  /// Density-invariance term alpha (rho_ref - rho*) / dt^2 added to the source (Asai 2012);
+  /// 0 switches it off. rho* is the kernel-summation density.
+  double alpha = 0.0;
+  void validate() const;
+};
+
+struct LinearSolverSettings {
+  LinearSolverKind kind = LinearSolverKind::BicgstabIlut;
+  double tolerance = 1e-8; ///< relative residual |b - A x| / |b|
+  int max_iterations = 2000;
+  double ilut_drop_tolerance = 1e-4;
+  int ilut_fill_factor = 10;
+  bool warm_start = true;          ///< start from the previous step's pressure
+  bool fail_on_no_convergence = true; ///< a numerical failure (exit 3) rather than a warning
+  void validate() const;
+};
+
+/// Optimised particle shifting, Khayyer, Gotoh & Shimizu (2017) (METHOD.md 3.5).
+struct ShiftingSettings {
+  bool enabled = false;
+  double coefficient = 2.0;   ///< A in D = A h |v| dt
+  double max_fraction = 0.1;  ///< cap on |dr| as a fraction of dx
+  void validate() const;
+};
+
+/// XSPH velocity smoothing of the advection (paper eq. 9); epsilon = 0 switches it off.
+struct XsphSettings {
+  double epsilon = 0.0;
+  void validate() const;
+};
+
+struct SchemeSettings {
+  std::string preset = "isph2"; ///< name of the preset the settings started from
+  std::string kernel = "wendland_c2";
+  double h_over_dx = 1.3;
+  PpeSettings ppe;
+  PressureGradientForm pressure_gradient = PressureGradientForm::Difference;
+  GradientKernel gradient_kernel = GradientKernel::Corrected;
+  ViscousLaplacian viscous_laplacian = ViscousLaplacian::Sph2;
+  SurfaceSettings surface;
+  LinearSolverSettings solver;
+  ShiftingSettings shifting;
+  XsphSettings xsph;
+  GeometrySettings geometry;
+  Sph2Settings sph2;
+  void validate() const;
+
+  /// I-SPH(2): SPH(2) PPE Laplacian, rho0/dt div v* with the near-surface divergence,
+  /// difference-form pressure gradient with corrected kernel gradients, Marrone + det L,
+  /// BiCGSTAB + ILUT.
+  static SchemeSettings isph2();
+  /// Conventional ISPH: Morris Laplacian, stabilised source (alpha = 0.01), standard
+  /// divergence, symmetric pressure gradient, Marrone only, BiCGSTAB + ILUT.
+  static SchemeSettings conventional();
+  /// "isph2" or "conventional"; throws std::invalid_argument otherwise.
+  static SchemeSettings preset_named(std::string_view name);
+};
+
+/// Physics a case declares. Absent parts are not built (no gravity object without gravity).
+struct PhysicsSettings {
+  double density = 1000.0;          ///< rho0 [kg/m^3]
+  std::optional<Vec2> gravity;      ///< [m/s^2]; none: no gravity
+  double kinematic_viscosity = 0.0; ///< nu [m^2/s]; 0: inviscid
+  bool no_slip = true;              ///< walls: no-slip (true) or free-slip (false)
+  void validate() const;
+};
+
+/// Time-step limits checked every step; dt itself is fixed per case.
+struct TimeSettings {
+  double dt = 1e-4;
+  double end_time = 1.0;
+  double cfl = 0.5;        ///< dt <= cfl h / v_max
+  double viscous = 0.125;  ///< dt <= viscous h^2 / nu
+  double gravity = 0.25;   ///< dt <= gravity sqrt(h / |g|)
+  void validate() const;
+};
+
+} // namespace isph2

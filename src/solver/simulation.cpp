@@ -1,0 +1,317 @@
+#include "solver/simulation.hpp"
+
+#include "cases/scene_builder.hpp"
+#include "operators/basic_operators.hpp"
+#include "physics/momentum.hpp"
+#include "physics/shifting.hpp"
+#include "pressure/ppe.hpp"
+#include "solver/step_checks.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace isph2 {
+
+NumericalFailure::NumericalFailure(std::string check_, std::int64_t step_, double time_,
+                                   std::int64_t particle_, Vec2 position_,
+                                   const std::string& detail)
+    : std::runtime_error([&] {
+        std::ostringstream m;
+        m << "numerical failure (" << check_ << ") at step " << step_ << ", t = " << time_ << " s";
+        if (particle_ >= 0)
+          m << ", particle " << particle_ << " at (" << position_.x() << ", " << position_.y()
+            << ")";
+        m << ": " << detail;
+        return m.str();
+      }()),
+      check(std::move(check_)), step(step_), time(time_), particle(particle_),
+      position(position_) {}
+
+namespace {
+
+/// Adds the wall-clock time of a scope to one phase counter.
+class PhaseTimer {
+public:
+  explicit PhaseTimer(double& seconds)
+      : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() {
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+private:
+  double& seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+bool needsSph2(const SchemeSettings& s, bool viscous) {
+  return s.ppe.laplacian == PpeLaplacian::Sph2 || s.gradient_kernel == GradientKernel::Sph2 ||
+         (viscous && s.viscous_laplacian == ViscousLaplacian::Sph2);
+}
+
+} // namespace
+
+struct Simulation::Impl {
+  CaseDefinition def;
+  ParticleSet state; ///< the last good state
+  ParticleSet next;  ///< the state being computed
+  StepDiagnostics diag;
+  Kernel kernel;
+  double w_dx, rho_ref = 0.0;
+  bool viscous, sph2_needed;
+  std::vector<std::int64_t> mirror;
+  std::unique_ptr<LinearSolver> solver;
+  Geometry geometry; ///< geometry of the positions the current phase works on
+  Sph2Geometry sph2;
+  PpeSystem ppe;
+  std::vector<Vec2> start_position;
+
+  Impl(const CaseDefinition& d, ParticleSet initial)
+      : def(d), state(std::move(initial)), kernel(makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx)),
+        w_dx(std::visit([&](const auto& k) { return k.w(d.dx); }, kernel)),
+        viscous(d.physics.kinematic_viscosity > 0.0),
+        sph2_needed(needsSph2(d.scheme, viscous)), mirror(dummyMirrors(state)),
+        solver(makeLinearSolver(d.scheme.solver)) {
+    def.validate();
+    state.checkConsistent();
+    rho_ref = referenceDensity();
+  }
+
+  // --- the phases of one step -------------------------------------------------------------
+  void updateNeighbours(std::span<const Vec2> positions) {
+    NeighbourList list;
+    {
+      PhaseTimer t(diag.seconds.neighbours);
+      list = findNeighbours(positions, kernelSupport(kernel), def.periodic);
+    }
+    PhaseTimer t(diag.seconds.geometry);
+    rebuildGeometry(geometry, positions, next.volume, std::move(list), kernel, def.scheme.geometry,
+                    def.periodic);
+    if (sph2_needed)
+      sph2 = buildSph2Geometry(geometry, def.scheme.sph2);
+    diag.L_fallbacks = geometry.L_fallback_count;
+    diag.M_fallbacks = sph2_needed ? sph2.fallback_count : 0;
+  }
+
+  /// v* = v^n + dt (nu lap v^n + g), fluid only; the viscous term on the geometry at r^n.
+  void predictVelocity() {
+    std::vector<Vec2> accel;
+    if (viscous) {
+      updateNeighbours(next.position);
+      PhaseTimer t(diag.seconds.predict);
+      accel = viscousAcceleration(geometry, sph2_needed ? &sph2 : nullptr,
+                                  def.scheme.viscous_laplacian, def.physics.kinematic_viscosity,
+                                  def.physics.no_slip, next.velocity, next.kind);
+    }
+    PhaseTimer t(diag.seconds.predict);
+    const double dt = def.time.dt;
+    for (std::size_t i = 0; i < next.size(); ++i) {
+      if (next.kind[i] != Kind::Fluid)
+        continue;
+      if (viscous)
+        next.velocity[i] += dt * accel[i];
+      if (def.physics.gravity)
+        next.velocity[i] += dt * *def.physics.gravity;
+    }
+  }
+
+  /// r* = r^n + dt v*.
+  void advect() {
+    PhaseTimer t(diag.seconds.predict);
+    start_position = next.position;
+    for (std::size_t i = 0; i < next.size(); ++i)
+      if (next.kind[i] == Kind::Fluid)
+        next.position[i] = def.periodic.wrap(next.position[i] + def.time.dt * next.velocity[i]);
+  }
+
+  /// Fluid and wall particles are tested: a wall particle at or above the water line has
+  /// air in its support just like a surface fluid particle, and takes p = 0 (as in MPS);
+  /// otherwise the pressure solved there pushes the fluid's corner off the wall.
+  void detectFreeSurface() {
+    PhaseTimer t(diag.seconds.surface);
+    std::vector<std::uint8_t> candidate(next.size());
+    for (std::size_t i = 0; i < next.size(); ++i)
+      candidate[i] = next.kind[i] == Kind::Fluid || next.kind[i] == Kind::Wall;
+    SurfaceResult r = isph2::detectFreeSurface(geometry, def.scheme.surface, candidate);
+    next.free_surface = std::move(r.free_surface);
+    next.surface_normal = std::move(r.normal);
+    next.det_L = geometry.det_L;
+    next.lambda_min = geometry.lambda_min;
+    diag.surface_particles = 0;
+    for (std::size_t i = 0; i < next.size(); ++i)
+      diag.surface_particles += next.kind[i] == Kind::Fluid && next.free_surface[i];
+  }
+
+  PpeInputs ppeInputs() const {
+    return {next.kind, next.free_surface, mirror, next.position, def.physics.gravity,
+            def.physics.density};
+  }
+
+  void assemblePressure() {
+    PhaseTimer t(diag.seconds.assemble);
+    const PpeStencil stencil = def.scheme.ppe.laplacian == PpeLaplacian::Sph2
+                                   ? ppeStencilSph2(geometry, sph2)
+                                   : ppeStencilMorris(geometry, def.scheme.sph2.eta2_factor);
+    assemblePpe(geometry, stencil, ppeInputs(), pressureSource(), ppe);
+  }
+
+  void solvePressure() {
+    PhaseTimer t(diag.seconds.solve);
+    Eigen::VectorXd x = gatherPressure(ppe, next.pressure);
+    solver->compute(ppe.A);
+    const SolveReport report = solver->solve(ppe.b, x);
+    diag.ppe_iterations = report.iterations;
+    diag.ppe_residual = report.residual;
+    diag.ppe_converged = report.converged;
+    if (!report.converged && def.scheme.solver.fail_on_no_convergence)
+      throw NumericalFailure("PPE", next.step + 1, next.time + def.time.dt, -1, Vec2::Zero(),
+                             solver->name() + ": " + report.message);
+    scatterPressure(ppe, ppeInputs(), x, next.pressure);
+  }
+
+  /// v^{n+1} = v* - dt / rho grad p; r^{n+1} = r^n + dt (v^{n+1} + XSPH).
+  void correctVelocity() {
+    PhaseTimer t(diag.seconds.correct);
+    const auto grad = pressureGradient(geometry, sph2_needed ? &sph2 : nullptr,
+                                       def.scheme.pressure_gradient, def.scheme.gradient_kernel,
+                                       next.pressure, next.mass, next.density);
+    const double dt = def.time.dt;
+    for (std::size_t i = 0; i < next.size(); ++i)
+      if (next.kind[i] == Kind::Fluid)
+        next.velocity[i] -= dt / next.density[i] * grad[i];
+    std::vector<Vec2> xsph;
+    if (def.scheme.xsph.epsilon > 0.0)
+      xsph = xsphCorrection(geometry, def.scheme.xsph.epsilon, next.velocity, next.mass,
+                            next.density, next.kind);
+    for (std::size_t i = 0; i < next.size(); ++i) {
+      if (next.kind[i] != Kind::Fluid)
+        continue;
+      const Vec2 advection = xsph.empty() ? next.velocity[i] : Vec2(next.velocity[i] + xsph[i]);
+      next.position[i] = def.periodic.wrap(start_position[i] + dt * advection);
+    }
+  }
+
+  /// OPS on the geometry at r* (the positions moved by dt^2 |grad p| / rho since).
+  void shiftParticles() {
+    if (!def.scheme.shifting.enabled)
+      return;
+    PhaseTimer t(diag.seconds.shift);
+    isph2::shiftParticles(geometry, def.scheme.shifting, def.dx, def.time.dt, w_dx, next.kind,
+                          next.free_surface, next.position, next.velocity, next.pressure);
+    for (Vec2& r : next.position)
+      r = def.periodic.wrap(r);
+  }
+
+  void recordDiagnostics() {
+    PhaseTimer t(diag.seconds.diagnostics);
+    next.time = state.time + def.time.dt;
+    next.step = state.step + 1;
+    next.dt = def.time.dt;
+    diag.step = next.step;
+    diag.time = next.time;
+    diag.dt = def.time.dt;
+    const Energies e = energies(next, def.physics.gravity);
+    diag.kinetic_energy = e.kinetic;
+    diag.potential_energy = e.potential;
+    diag.total_energy = e.kinetic + e.potential;
+    diag.max_speed = e.max_speed;
+    checkStep(def, next, diag);
+  }
+
+  // --- helpers ----------------------------------------------------------------------------
+  /// The velocity field whose divergence drives the PPE. Walls take their own velocity plus
+  /// dt g: the dummy particles' hydrostatic pressures already hold the weight of the water
+  /// (dp/dn = rho g . n), so fluid at rest on a wall must see no divergence there.
+  std::vector<Vec2> divergenceVelocity() const {
+    std::vector<Vec2> v = next.velocity;
+    if (def.physics.gravity)
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (next.kind[i] != Kind::Fluid)
+          v[i] += def.time.dt * *def.physics.gravity;
+    return v;
+  }
+
+  /// Source of lap p = s: rho0/dt div v* (+ alpha (rho_ref - rho*) / dt^2).
+  std::vector<double> pressureSource() const {
+    const std::vector<Vec2> v = divergenceVelocity();
+    std::vector<double> div;
+    switch (def.scheme.ppe.divergence) {
+    case DivergenceForm::Standard: div = divergenceStandard(geometry, v); break;
+    case DivergenceForm::Corrected: div = divergenceCorrected(geometry, v); break;
+    case DivergenceForm::NearSurface:
+      div = divergenceNearSurface(geometry, v, def.scheme.ppe.near_surface_det);
+      break;
+    }
+    const double rho0 = def.physics.density, dt = def.time.dt, alpha = def.scheme.ppe.alpha;
+    std::vector<double> rho_star;
+    if (alpha > 0.0)
+      rho_star = summationDensity(next.mass);
+    for (std::size_t i = 0; i < div.size(); ++i) {
+      div[i] *= rho0 / dt;
+      if (alpha > 0.0)
+        div[i] += alpha * (rho_ref - rho_star[i]) / (dt * dt);
+    }
+    return div;
+  }
+
+  /// rho_i = m_i w(0) + sum_j m_j w_ij on the current geometry.
+  std::vector<double> summationDensity(std::span<const double> mass) const {
+    const double w0 = std::visit([](const auto& k) { return k.w(0.0); }, kernel);
+    std::vector<double> rho(geometry.particleCount());
+    for (std::size_t i = 0; i < rho.size(); ++i) {
+      double sum = mass[i] * w0;
+      for (std::size_t k = geometry.neighbours.offsets[i]; k < geometry.neighbours.offsets[i + 1];
+           ++k)
+        sum += mass[geometry.neighbours.indices[k]] * geometry.w_ij[k];
+      rho[i] = sum;
+    }
+    return rho;
+  }
+
+  /// The summation density of a fully supported fluid particle at t = 0 (the largest one):
+  /// the reference of the density-invariance term, so that a lattice is at rest.
+  double referenceDensity() {
+    if (def.scheme.ppe.alpha <= 0.0)
+      return def.physics.density;
+    next = state;
+    updateNeighbours(next.position);
+    const std::vector<double> rho = summationDensity(next.mass);
+    double best = 0.0;
+    for (std::size_t i = 0; i < rho.size(); ++i)
+      if (state.kind[i] == Kind::Fluid)
+        best = std::max(best, rho[i]);
+    diag = StepDiagnostics{};
+    return best;
+  }
+
+  const StepDiagnostics& step() {
+    next = state;
+    diag = StepDiagnostics{};
+    predictVelocity();
+    advect();
+    updateNeighbours(next.position);
+    detectFreeSurface();
+    assemblePressure();
+    solvePressure();
+    correctVelocity();
+    shiftParticles();
+    recordDiagnostics();
+    std::swap(state, next); // commit only a step that passed every check
+    return diag;
+  }
+};
+
+Simulation::Simulation(const CaseDefinition& definition, ParticleSet initial)
+    : impl_(std::make_unique<Impl>(definition, std::move(initial))) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+const StepDiagnostics& Simulation::step() { return impl_->step(); }
+const ParticleSet& Simulation::state() const { return impl_->state; }
+const StepDiagnostics& Simulation::diagnostics() const { return impl_->diag; }
+const CaseDefinition& Simulation::definition() const { return impl_->def; }
+
+} // namespace isph2

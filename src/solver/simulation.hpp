@@ -1,0 +1,77 @@
+// The projection ISPH time stepper (METHOD.md section 3) and its per-step diagnostics.
+#pragma once
+
+#include "cases/case_definition.hpp"
+#include "particles/particle_set.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace isph2 {
+
+/// A run that cannot go on: names the step, time, particle, position and the check.
+/// The state that was good before the failing step is kept by the Simulation.
+class NumericalFailure : public std::runtime_error {
+public:
+  NumericalFailure(std::string check, std::int64_t step, double time, std::int64_t particle,
+                   Vec2 position, const std::string& detail);
+  std::string check;     ///< "NaN", "CFL", "viscous", "gravity", "left domain", "PPE"
+  std::int64_t step;
+  double time;
+  std::int64_t particle; ///< -1 when no single particle is to blame
+  Vec2 position;
+};
+
+/// Wall-clock seconds spent in each named phase of the last step.
+struct PhaseTimes {
+  double neighbours = 0, geometry = 0, predict = 0, surface = 0, assemble = 0, solve = 0,
+         correct = 0, shift = 0, diagnostics = 0;
+  double total() const {
+    return neighbours + geometry + predict + surface + assemble + solve + correct + shift +
+           diagnostics;
+  }
+};
+
+struct StepDiagnostics {
+  std::int64_t step = 0;
+  double time = 0, dt = 0;
+  double kinetic_energy = 0, potential_energy = 0, total_energy = 0; ///< per unit depth [J/m]
+  double max_speed = 0;
+  std::size_t surface_particles = 0;
+  int ppe_iterations = 0;
+  double ppe_residual = 0;
+  bool ppe_converged = true;
+  std::size_t L_fallbacks = 0, M_fallbacks = 0;
+  PhaseTimes seconds;
+};
+
+/// Names of the diagnostics columns, in the order of diagnosticsRow().
+std::vector<std::string> diagnosticsColumns();
+std::vector<double> diagnosticsRow(const StepDiagnostics& d);
+
+class Simulation {
+public:
+  /// Builds the stepper once from the case's settings (throws std::invalid_argument for
+  /// inconsistent settings) and takes the initial particles.
+  Simulation(const CaseDefinition& definition, ParticleSet initial);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+
+  /// Advances one step of the case's dt. On failure throws NumericalFailure and leaves
+  /// state() at the last good state.
+  const StepDiagnostics& step();
+  const ParticleSet& state() const;
+  const StepDiagnostics& diagnostics() const;
+  const CaseDefinition& definition() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace isph2
