@@ -19,7 +19,10 @@
 #   python3-paraview       pvpython/pvbatch's `paraview` and `vtkmodules` packages, also
 #                          usable from /usr/bin/python3.
 #   python3-dev            Python.h, for the Python wrapping of our VTK module
-#                          (VTK's config asks for Python3 Development.Module).
+#                          (VTK's config requires Python3 Development.Module).
+#   libopenmpi-dev         MPI's C bindings: ParaView's VTK::mpi target links MPI::MPI_C,
+#                          so its config fails to generate without them, even for our
+#                          serial code (libhdf5-openmpi-dev also pulls it in).
 #   xvfb, xauth            ParaView's VTK here renders through X only; pvbatch aborts with
 #                          no DISPLAY, so the launchers run it under `xvfb-run` (which needs
 #                          xauth).
@@ -33,15 +36,17 @@
 # libgdal-dev, ... vtkfilters/CMakeLists.txt asks for components only (ParaView:
 # RemotingCore; VTK: CommonCore CommonDataModel CommonExecutionModel Python
 # WrappingPythonCore), and ParaView's config then only looks for the third-party packages of
-# those modules, all optional except Python3. This list was checked by configuring, building
-# and testing with every optional one disabled (CMAKE_DISABLE_FIND_PACKAGE_<name>=ON).
+# those modules: Python3 and MPI (required), Eigen3 (the core needs it anyway), and EXPAT,
+# LZ4, LZMA, ZLIB, double-conversion, utf8cpp and FFMPEG, which may all be missing. Checked
+# by configuring, building and running every VTK and Python test with each of those seven
+# disabled (cmake -DCMAKE_DISABLE_FIND_PACKAGE_<name>=ON); disabling MPI breaks the config.
 set -eu
 
 PACKAGES="
   g++ cmake ninja-build
   libeigen3-dev catch2 libsuitesparse-dev libtomlplusplus-dev libcli11-dev
   libhdf5-openmpi-dev
-  paraview-dev python3-paraview python3-dev
+  paraview-dev python3-paraview python3-dev libopenmpi-dev
   xvfb xauth libgl1-mesa-dri
 "
 
