@@ -21,10 +21,9 @@ void assignRoles(const Geometry& g, const PpeInputs& in, PpeSystem& s) {
       s.role[i] = PpeRole::Mirrored;
       continue;
     }
-    bool unknown = !in.free_surface[i];
-    if (unknown && (in.kind[i] == Kind::Wall || in.kind[i] == Kind::Piston)) {
+    bool unknown = in.kind[i] == Kind::Fluid && !in.free_surface[i];
+    if (in.kind[i] == Kind::Wall || in.kind[i] == Kind::Piston) {
       // A wall particle with no fluid in its support has nothing to push: p = 0.
-      unknown = false;
       for (std::uint32_t j : g.neighbours.row(i))
         unknown = unknown || in.kind[j] == Kind::Fluid;
     }
@@ -41,6 +40,60 @@ void assignRoles(const Geometry& g, const PpeInputs& in, PpeSystem& s) {
 
 } // namespace
 
+namespace {
+
+using Triplets = std::vector<Eigen::Triplet<double, int>>;
+
+/// -lap p_i = -source_i with lap p_i = sum_j c_ij (p_j - p_i); dummies map to their wall.
+void fluidRow(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
+              const PpeSystem& s, std::size_t i, double source, int row, Triplets& triplets,
+              double& rhs) {
+  double diagonal = 0.0;
+  rhs = -source;
+  for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+    const std::size_t j = g.neighbours.indices[k];
+    const double c = stencil.c[k];
+    diagonal += c;
+    std::size_t target = j;
+    if (s.role[j] == PpeRole::Mirrored) {
+      const std::int64_t w = in.mirror[j];
+      if (w < 0)
+        throw std::logic_error("assemblePpe: dummy particle " + std::to_string(j) +
+                               " has no wall particle");
+      rhs += c * hydrostaticOffset(in, j, static_cast<std::size_t>(w));
+      target = static_cast<std::size_t>(w);
+    }
+    if (s.role[target] == PpeRole::Unknown)
+      triplets.emplace_back(row, static_cast<int>(s.row_of[target]), -c);
+  }
+  triplets.emplace_back(row, row, diagonal);
+}
+
+/// p_w - sum_f a_wf p_f = sum_f a_wf rho0 g . (r_w - r_f), a_wf = w_wf / sum_f w_wf.
+void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::size_t i, int row,
+             Triplets& triplets, double& rhs) {
+  double weight = 0.0;
+  for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k)
+    if (in.kind[g.neighbours.indices[k]] == Kind::Fluid)
+      weight += g.w_ij[k];
+  rhs = 0.0;
+  triplets.emplace_back(row, row, 1.0);
+  if (!(weight > 0.0))
+    return; // fluid only at the edge of the support: p = 0
+  for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+    const std::size_t f = g.neighbours.indices[k];
+    if (in.kind[f] != Kind::Fluid)
+      continue;
+    const double a = g.w_ij[k] / weight;
+    if (in.gravity)
+      rhs -= a * in.density * in.gravity->dot(g.r_ij[k]); // r_ij = r_f - r_w
+    if (s.role[f] == PpeRole::Unknown)
+      triplets.emplace_back(row, static_cast<int>(s.row_of[f]), -a);
+  }
+}
+
+} // namespace
+
 void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
                  std::span<const double> source, PpeSystem& s) {
   if (source.size() != g.particleCount() || in.kind.size() != g.particleCount())
@@ -48,35 +101,19 @@ void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& 
   assignRoles(g, in, s);
   const auto rows = static_cast<Eigen::Index>(s.particle_of.size());
   s.b.resize(rows);
-  std::vector<Eigen::Triplet<double, int>> triplets;
+  Triplets triplets;
   triplets.reserve(g.neighbours.pairCount() + static_cast<std::size_t>(rows));
   for (Eigen::Index r = 0; r < rows; ++r) {
     const std::size_t i = s.particle_of[static_cast<std::size_t>(r)];
+    const int row = static_cast<int>(r);
     if (s.pinned && r == 0) {
       triplets.emplace_back(0, 0, 1.0);
       s.b[0] = 0.0;
-      continue;
+    } else if (in.kind[i] == Kind::Fluid) {
+      fluidRow(g, stencil, in, s, i, source[i], row, triplets, s.b[r]);
+    } else {
+      wallRow(g, in, s, i, row, triplets, s.b[r]);
     }
-    // lap p_i = sum_j c_ij (p_j - p_i) = source_i, written as -lap p_i = -source_i.
-    double diagonal = 0.0, rhs = -source[i];
-    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
-      const std::size_t j = g.neighbours.indices[k];
-      const double c = stencil.c[k];
-      diagonal += c;
-      std::size_t target = j;
-      if (s.role[j] == PpeRole::Mirrored) {
-        const std::int64_t w = in.mirror[j];
-        if (w < 0)
-          throw std::logic_error("assemblePpe: dummy particle " + std::to_string(j) +
-                                 " has no wall particle");
-        rhs += c * hydrostaticOffset(in, j, static_cast<std::size_t>(w));
-        target = static_cast<std::size_t>(w);
-      }
-      if (s.role[target] == PpeRole::Unknown)
-        triplets.emplace_back(static_cast<int>(r), static_cast<int>(s.row_of[target]), -c);
-    }
-    triplets.emplace_back(static_cast<int>(r), static_cast<int>(r), diagonal);
-    s.b[r] = rhs;
   }
   s.A.resize(rows, rows);
   s.A.setFromTriplets(triplets.begin(), triplets.end()); // duplicates are summed

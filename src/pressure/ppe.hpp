@@ -1,6 +1,9 @@
 // Assembly of the pressure Poisson equation lap p = s (METHOD.md 3.3) from a Laplacian
-// stencil: Dirichlet p = 0 on free-surface particles, fluid and wall particles as unknowns,
-// dummy particles eliminated through p_dummy = p_wall + rho0 g . (r_dummy - r_wall).
+// stencil. Fluid particles: the PPE, with Dirichlet p = 0 on free-surface particles. Wall
+// particles are unknowns too; their rows extrapolate the fluid pressure with the weight of
+// the water, p_w = sum_f w_wf (p_f + rho0 g . (r_w - r_f)) / sum_f w_wf (Adami, Hu & Adams
+// 2012), which is exact for a hydrostatic field, also at the water line where a Laplace row
+// would not be. Dummy particles are eliminated: p_dummy = p_wall + rho0 g . (r_dummy - r_wall).
 #pragma once
 
 #include "operators/sph2_operators.hpp"
@@ -15,10 +18,10 @@
 
 namespace isph2 {
 
-/// Role of a particle in the PPE. in.free_surface flags fluid and wall particles alike.
+/// Role of a particle in the PPE.
 enum class PpeRole : std::uint8_t {
-  Unknown,   ///< a row of the system (interior fluid, submerged wall with fluid neighbours)
-  Dirichlet, ///< p = 0 (flagged free surface, fluid or wall; wall with no fluid neighbour)
+  Unknown,   ///< a row of the system (interior fluid, wall with fluid neighbours)
+  Dirichlet, ///< p = 0 (free-surface fluid, wall with no fluid neighbour)
   Mirrored,  ///< dummy particle: its wall particle's pressure plus the hydrostatic part
 };
 

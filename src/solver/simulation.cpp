@@ -126,22 +126,17 @@ struct Simulation::Impl {
         next.position[i] = def.periodic.wrap(next.position[i] + def.time.dt * next.velocity[i]);
   }
 
-  /// Fluid and wall particles are tested: a wall particle at or above the water line has
-  /// air in its support just like a surface fluid particle, and takes p = 0 (as in MPS);
-  /// otherwise the pressure solved there pushes the fluid's corner off the wall.
   void detectFreeSurface() {
     PhaseTimer t(diag.seconds.surface);
     std::vector<std::uint8_t> candidate(next.size());
     for (std::size_t i = 0; i < next.size(); ++i)
-      candidate[i] = next.kind[i] == Kind::Fluid || next.kind[i] == Kind::Wall;
+      candidate[i] = next.kind[i] == Kind::Fluid;
     SurfaceResult r = isph2::detectFreeSurface(geometry, def.scheme.surface, candidate);
     next.free_surface = std::move(r.free_surface);
     next.surface_normal = std::move(r.normal);
     next.det_L = geometry.det_L;
     next.lambda_min = geometry.lambda_min;
-    diag.surface_particles = 0;
-    for (std::size_t i = 0; i < next.size(); ++i)
-      diag.surface_particles += next.kind[i] == Kind::Fluid && next.free_surface[i];
+    diag.surface_particles = r.surface_count;
   }
 
   PpeInputs ppeInputs() const {
@@ -169,6 +164,17 @@ struct Simulation::Impl {
       throw NumericalFailure("PPE", next.step + 1, next.time + def.time.dt, -1, Vec2::Zero(),
                              solver->name() + ": " + report.message);
     scatterPressure(ppe, ppeInputs(), x, next.pressure);
+    if (def.scheme.pressure_gradient == PressureGradientForm::Symmetric)
+      clampWallSuction();
+  }
+
+  /// The symmetric pressure gradient sums pressures rather than differences, so the
+  /// negative pressures extrapolated onto wall particles above the water line would pull
+  /// fluid into the wall: with that form, wall and dummy pressures are clamped at 0.
+  void clampWallSuction() {
+    for (std::size_t i = 0; i < next.size(); ++i)
+      if (next.kind[i] != Kind::Fluid && next.pressure[i] < 0.0)
+        next.pressure[i] = 0.0;
   }
 
   /// v^{n+1} = v* - dt / rho grad p; r^{n+1} = r^n + dt (v^{n+1} + XSPH).
