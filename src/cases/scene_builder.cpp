@@ -119,4 +119,23 @@ std::vector<std::int64_t> dummyMirrors(const ParticleSet& p) {
   return mirror;
 }
 
+std::vector<Vec2> wallNormals(const ParticleSet& p, double radius) {
+  std::vector<Vec2> normal(p.size(), Vec2::Zero());
+  const NeighbourList nl = findNeighbours(p.position, radius);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Wall && p.kind[i] != Kind::Piston)
+      continue;
+    // Fluid lies on one side of a wall, its dummy layers on the other: the boundary
+    // particles' mean offset points away from the fluid.
+    Vec2 sum = Vec2::Zero();
+    for (std::uint32_t j : nl.row(i))
+      if (p.kind[j] != Kind::Fluid)
+        sum += (1.0 - (p.position[j] - p.position[i]).norm() / radius) *
+               (p.position[j] - p.position[i]);
+    if (sum.norm() > 0.0)
+      normal[i] = sum.normalized();
+  }
+  return normal;
+}
+
 } // namespace isph2

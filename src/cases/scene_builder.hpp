@@ -25,4 +25,9 @@ ParticleSet buildParticles(const CaseDefinition& definition);
 /// -1 for other kinds. Computed from positions: the nearest wall particle.
 std::vector<std::int64_t> dummyMirrors(const ParticleSet& particles);
 
+/// Outward unit normal of every wall particle (towards its dummy layers), 0 for other kinds:
+/// the direction of the weighted mean offset to the wall and dummy particles within
+/// `radius`. Computed once, from the initial (fixed) walls.
+std::vector<Vec2> wallNormals(const ParticleSet& particles, double radius);
+
 } // namespace isph2

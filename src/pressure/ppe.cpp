@@ -10,6 +10,17 @@ double hydrostaticOffset(const PpeInputs& in, std::size_t j, std::size_t w) {
   return in.gravity ? in.density * in.gravity->dot(in.position[j] - in.position[w]) : 0.0;
 }
 
+/// (rho0 / dt) max(0, (v_f - dt g - v_w) . n) (r_w - r_f) . n for fluid f near wall w.
+double approachPressure(const PpeInputs& in, std::size_t w, std::size_t f, const Vec2& r_wf_to_f) {
+  const Vec2& n = in.wall_normal[w];
+  Vec2 relative = in.velocity[f] - in.velocity[w];
+  if (in.gravity)
+    relative -= in.dt * *in.gravity;
+  const double approach = relative.dot(n);
+  const double depth = -r_wf_to_f.dot(n); // (r_w - r_f) . n
+  return approach > 0.0 && depth > 0.0 ? in.density / in.dt * approach * depth : 0.0;
+}
+
 void assignRoles(const Geometry& g, const PpeInputs& in, PpeSystem& s) {
   const std::size_t n = g.particleCount();
   s.role.assign(n, PpeRole::Dirichlet);
@@ -87,9 +98,27 @@ void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::si
     const double a = g.w_ij[k] / weight;
     if (in.gravity)
       rhs -= a * in.density * in.gravity->dot(g.r_ij[k]); // r_ij = r_f - r_w
+    if (!in.velocity.empty())
+      rhs += a * approachPressure(in, i, f, g.r_ij[k]);
     if (s.role[f] == PpeRole::Unknown)
       triplets.emplace_back(row, static_cast<int>(s.row_of[f]), -a);
   }
+}
+
+/// With no Dirichlet condition anywhere (periodic box) the pressure is defined up to a
+/// constant and A is singular. Pinning one particle would dump the source's incompatibility
+/// onto that particle. Instead the source is made compatible (zero mean) and the diagonal is
+/// shifted by 1e-6 of its mean: the smallest non-zero eigenvalue of A is about
+/// (2 pi dx / L)^2 of the diagonal (1e-2 for 50 particles across), so the other modes change
+/// by about 1e-4 relative, while the constant mode, which takes up what is left of the
+/// source's incompatibility, stays bounded; scatterPressure removes it (zero mean).
+void regulariseNullSpace(PpeSystem& s) {
+  if (s.b.size() == 0)
+    return;
+  s.b.array() -= s.b.mean();
+  const double shift = 1e-6 * s.A.diagonal().cwiseAbs().mean();
+  for (Eigen::Index r = 0; r < s.A.rows(); ++r)
+    s.A.coeffRef(r, r) += shift;
 }
 
 } // namespace
@@ -106,10 +135,7 @@ void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& 
   for (Eigen::Index r = 0; r < rows; ++r) {
     const std::size_t i = s.particle_of[static_cast<std::size_t>(r)];
     const int row = static_cast<int>(r);
-    if (s.pinned && r == 0) {
-      triplets.emplace_back(0, 0, 1.0);
-      s.b[0] = 0.0;
-    } else if (in.kind[i] == Kind::Fluid) {
+    if (in.kind[i] == Kind::Fluid) {
       fluidRow(g, stencil, in, s, i, source[i], row, triplets, s.b[r]);
     } else {
       wallRow(g, in, s, i, row, triplets, s.b[r]);
@@ -117,6 +143,8 @@ void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& 
   }
   s.A.resize(rows, rows);
   s.A.setFromTriplets(triplets.begin(), triplets.end()); // duplicates are summed
+  if (s.pinned)
+    regulariseNullSpace(s);
 }
 
 void scatterPressure(const PpeSystem& s, const PpeInputs& in, const Eigen::VectorXd& x,
@@ -140,8 +168,6 @@ Eigen::VectorXd gatherPressure(const PpeSystem& s, std::span<const double> press
   Eigen::VectorXd x(static_cast<Eigen::Index>(s.particle_of.size()));
   for (std::size_t r = 0; r < s.particle_of.size(); ++r)
     x[static_cast<Eigen::Index>(r)] = pressure[s.particle_of[r]];
-  if (s.pinned && x.size() > 0)
-    x.array() -= x[0]; // the pinned row holds p = 0
   return x;
 }
 

@@ -3,7 +3,10 @@
 // particles are unknowns too; their rows extrapolate the fluid pressure with the weight of
 // the water, p_w = sum_f w_wf (p_f + rho0 g . (r_w - r_f)) / sum_f w_wf (Adami, Hu & Adams
 // 2012), which is exact for a hydrostatic field, also at the water line where a Laplace row
-// would not be. Dummy particles are eliminated: p_dummy = p_wall + rho0 g . (r_dummy - r_wall).
+// would not be. Fluid approaching a wall adds the Neumann part of the projection,
+// (rho0 / dt) max(0, (v_f - v_w) . n) (r_w - r_f) . n, v_f without its dt g (that part is
+// the weight term), so that the wall stops it. Dummy particles are eliminated:
+// p_dummy = p_wall + rho0 g . (r_dummy - r_wall).
 #pragma once
 
 #include "operators/sph2_operators.hpp"
@@ -32,6 +35,12 @@ struct PpeInputs {
   std::span<const Vec2> position;
   std::optional<Vec2> gravity;
   double density = 1000.0;
+  /// For the wall rows' no-penetration term: the predicted velocity v* (walls: their own
+  /// velocity), the outward unit normal of each wall particle (0 elsewhere) and dt. Empty
+  /// spans switch the term off.
+  std::span<const Vec2> velocity;
+  std::span<const Vec2> wall_normal;
+  double dt = 0.0;
 };
 
 struct PpeSystem {
@@ -40,7 +49,9 @@ struct PpeSystem {
   std::vector<PpeRole> role;
   std::vector<std::int64_t> row_of;        ///< per particle: its row, or -1
   std::vector<std::uint32_t> particle_of;  ///< per row: its particle
-  bool pinned = false; ///< no Dirichlet condition anywhere (periodic): row 0 pinned to p = 0
+  /// No Dirichlet condition anywhere (periodic box): zero-mean source, a 1e-6 diagonal
+  /// shift, and a zero-mean pressure.
+  bool pinned = false;
 };
 
 /// Assembles A p = b for lap p = source (source per particle). Reuses `system`'s storage.
@@ -48,7 +59,7 @@ void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& 
                  std::span<const double> source, PpeSystem& system);
 
 /// Pressures of all particles from the solution x: unknowns from x, Dirichlet 0, dummies
-/// from their wall particle. A pinned (periodic) system is shifted to zero mean.
+/// from their wall particle. A system without Dirichlet condition is shifted to zero mean.
 void scatterPressure(const PpeSystem& system, const PpeInputs& in, const Eigen::VectorXd& x,
                      std::span<double> pressure);
 

@@ -40,6 +40,11 @@ double probePressure(const ParticleSet& p, const Vec2& at, double dx) {
 
 namespace {
 
+/// The extent a block's particles actually fill: a whole number of spacings.
+Vec2 filledSize(const FluidBlock& b, double dx) {
+  return dx * Vec2(std::lround(b.size.x() / dx), std::lround(b.size.y() / dx));
+}
+
 double gravityMagnitude(const CaseDefinition& def) {
   return def.physics.gravity ? def.physics.gravity->norm() : 0.0;
 }
@@ -50,7 +55,7 @@ std::vector<double> hydrostatic(const CaseDefinition& def, const ParticleSet& p)
   // floor and the p = 0 surface row dx/2 below the still-water level, so rho g H is the
   // discrete solution's target there.
   const FluidBlock& b = def.fluid.front();
-  const double g = gravityMagnitude(def), H = b.size.y();
+  const double g = gravityMagnitude(def), H = filledSize(b, def.dx).y();
   const double x0 = b.origin.x() + 0.25 * b.size.x(), x1 = b.origin.x() + 0.75 * b.size.x();
   double sum = 0.0, count = 0.0;
   std::size_t through = 0;
@@ -73,7 +78,8 @@ std::vector<double> hydrostatic(const CaseDefinition& def, const ParticleSet& p)
 std::vector<double> damBreak(const CaseDefinition& def, const ParticleSet& p) {
   // Martin & Moyce measure from the wall behind the column: the column's left edge.
   const FluidBlock& b = def.fluid.front();
-  const double a = b.size.x(), g = gravityMagnitude(def), x0 = b.origin.x();
+  const Vec2 size = filledSize(b, def.dx);
+  const double a = size.x(), g = gravityMagnitude(def), x0 = b.origin.x();
   double front = 0.0, column = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Fluid)
@@ -84,7 +90,7 @@ std::vector<double> damBreak(const CaseDefinition& def, const ParticleSet& p) {
     if (r.x() < 2.0 * def.dx) // the residual column against the back wall
       column = std::max(column, r.y() + 0.5 * def.dx);
   }
-  return {p.time, p.time * std::sqrt(2.0 * g / a), front, front / a, column, column / b.size.y()};
+  return {p.time, p.time * std::sqrt(2.0 * g / a), front, front / a, column, column / size.y()};
 }
 
 std::vector<double> rotatingSquare(const CaseDefinition& def, const ParticleSet& p) {
@@ -97,7 +103,7 @@ std::vector<double> rotatingSquare(const CaseDefinition& def, const ParticleSet&
     ke += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
     L += p.mass[i] * (r.x() * p.velocity[i].y() - r.y() * p.velocity[i].x());
   }
-  const double side = def.fluid.front().size.maxCoeff();
+  const double side = filledSize(def.fluid.front(), def.dx).maxCoeff();
   return {p.time, probePressure(p, c, def.dx),
           rotatingSquarePressure(c, c, side, def.initial.omega, def.physics.density), ke, L};
 }

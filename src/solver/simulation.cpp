@@ -62,6 +62,7 @@ struct Simulation::Impl {
   double w_dx, rho_ref = 0.0;
   bool viscous, sph2_needed;
   std::vector<std::int64_t> mirror;
+  std::vector<Vec2> wall_normal;
   std::unique_ptr<LinearSolver> solver;
   Geometry geometry; ///< geometry of the positions the current phase works on
   Sph2Geometry sph2;
@@ -73,6 +74,7 @@ struct Simulation::Impl {
         w_dx(std::visit([&](const auto& k) { return k.w(d.dx); }, kernel)),
         viscous(d.physics.kinematic_viscosity > 0.0),
         sph2_needed(needsSph2(d.scheme, viscous)), mirror(dummyMirrors(state)),
+        wall_normal(wallNormals(state, kernelSupport(kernel))),
         solver(makeLinearSolver(d.scheme.solver)) {
     def.validate();
     state.checkConsistent();
@@ -140,8 +142,12 @@ struct Simulation::Impl {
   }
 
   PpeInputs ppeInputs() const {
-    return {next.kind, next.free_surface, mirror, next.position, def.physics.gravity,
-            def.physics.density};
+    PpeInputs in{next.kind, next.free_surface, mirror, next.position, def.physics.gravity,
+                 def.physics.density};
+    in.velocity = next.velocity;
+    in.wall_normal = wall_normal;
+    in.dt = def.time.dt;
+    return in;
   }
 
   void assemblePressure() {
@@ -227,15 +233,28 @@ struct Simulation::Impl {
   }
 
   // --- helpers ----------------------------------------------------------------------------
-  /// The velocity field whose divergence drives the PPE. Walls take their own velocity plus
-  /// dt g: the dummy particles' hydrostatic pressures already hold the weight of the water
-  /// (dp/dn = rho g . n), so fluid at rest on a wall must see no divergence there.
+  /// The velocity field whose divergence drives the PPE. Wall particles take the Shepard
+  /// mean of their fluid neighbours' v*: the wall rows of the PPE already carry the wall
+  /// condition (weight of the water and no penetration), so the fluid must not also see a
+  /// velocity jump at the wall, which would count the wall twice.
   std::vector<Vec2> divergenceVelocity() const {
     std::vector<Vec2> v = next.velocity;
-    if (def.physics.gravity)
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (next.kind[i] != Kind::Fluid)
-          v[i] += def.time.dt * *def.physics.gravity;
+    const auto& nl = geometry.neighbours;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (next.kind[i] == Kind::Fluid)
+        continue;
+      Vec2 sum = Vec2::Zero();
+      double weight = 0.0;
+      for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
+        if (next.kind[nl.indices[k]] == Kind::Fluid) {
+          sum += geometry.w_ij[k] * next.velocity[nl.indices[k]];
+          weight += geometry.w_ij[k];
+        }
+      if (weight > 0.0)
+        v[i] = sum / weight;
+      else if (def.physics.gravity)
+        v[i] += def.time.dt * *def.physics.gravity;
+    }
     return v;
   }
 

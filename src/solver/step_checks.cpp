@@ -87,9 +87,11 @@ void checkDt(const CaseDefinition& def, const ParticleSet& p, const StepDiagnost
 } // namespace
 
 void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d) {
+  // A broken time-step limit is the cause of what follows from it (a particle flung through
+  // a wall), so it is reported first.
   checkFinite(p, d);
-  checkPlace(def, p, d);
   checkDt(def, p, d);
+  checkPlace(def, p, d);
 }
 
 std::vector<std::string> diagnosticsColumns() {

@@ -13,8 +13,10 @@ SurfaceMethod parseSurfaceMethod(std::string_view name) {
     return SurfaceMethod::MarroneDet;
   if (name == "det")
     return SurfaceMethod::Det;
+  if (name == "none")
+    return SurfaceMethod::None;
   throw std::invalid_argument("free surface: unknown method '" + std::string(name) +
-                              "' (expected marrone, marrone+det or det)");
+                              "' (expected marrone, marrone+det, det or none)");
 }
 
 std::string surfaceMethodName(SurfaceMethod method) {
@@ -22,6 +24,7 @@ std::string surfaceMethodName(SurfaceMethod method) {
   case SurfaceMethod::Marrone: return "marrone";
   case SurfaceMethod::MarroneDet: return "marrone+det";
   case SurfaceMethod::Det: return "det";
+  case SurfaceMethod::None: return "none";
   }
   return "unknown";
 }
@@ -102,6 +105,8 @@ SurfaceResult detectFreeSurface(const Geometry& g, const SurfaceSettings& settin
   SurfaceResult r;
   r.free_surface.assign(n, 0);
   r.normal.assign(n, Vec2::Zero());
+  if (settings.method == SurfaceMethod::None)
+    return r;
   const double scan_h = settings.scan_radius_factor * g.support;
   std::vector<Flag> flags(n, Flag::Interior);
 #pragma omp parallel for schedule(static)

@@ -17,9 +17,10 @@ enum class SurfaceMethod {
   Marrone,    ///< lambda thresholds + scan region
   MarroneDet, ///< Marrone, and also every particle with det L_i <= det_surface (I-SPH(2))
   Det,        ///< det L_i <= det_surface alone
+  None,       ///< no free surface (a periodic box, a closed tank filled to the lid)
 };
 
-/// "marrone", "marrone+det", "det"; throws std::invalid_argument naming the value.
+/// "marrone", "marrone+det", "det", "none"; throws std::invalid_argument naming the value.
 SurfaceMethod parseSurfaceMethod(std::string_view name);
 std::string surfaceMethodName(SurfaceMethod method);
 
