@@ -29,9 +29,17 @@
 #   libgl1-mesa-dri        Mesa's software rasteriser (llvmpipe) that renders under Xvfb.
 #                          (Also pulled in through libglx-mesa0; named here because the
 #                          rendering tests depend on it.)
+#   libosmesa6-dev         Mesa's OSMesa (GL/osmesa.h, libOSMesa): ISPH2::Rendering renders
+#                          through it with no X server at all, and the launchers preload it
+#                          into pvbatch/pvpython (vtkfilters/Rendering, ENVIRONMENT.md).
+#   libglew-dev            not used by our code, but VTK::RenderingOpenGL2's CMake target
+#                          links GLEW::GLEW, which the config only creates when GLEW's
+#                          headers and library are found; ISPH2::Rendering needs that module.
+#   ffmpeg                 encodes the comparison animation (pvpython/compare.py) from its
+#                          PNG frames into MP4 (libx264) and GIF.
 #
 # Not needed, although ParaView's full CMake config asks for them: the Qt5 -dev packages,
-# libglew-dev, liblz4-dev, libdouble-conversion-dev, libtiff-dev, libgl2ps-dev,
+# liblz4-dev, libdouble-conversion-dev, libtiff-dev, libgl2ps-dev,
 # libprotobuf-dev, libfmt-dev, libutfcpp-dev, the FFmpeg -dev packages, libnetcdf-dev,
 # libgdal-dev, ... vtkfilters/CMakeLists.txt asks for components only (ParaView:
 # RemotingCore; VTK: CommonCore CommonDataModel CommonExecutionModel Python
@@ -48,6 +56,7 @@ PACKAGES="
   libhdf5-openmpi-dev
   paraview-dev python3-paraview python3-dev libopenmpi-dev
   xvfb xauth libgl1-mesa-dri
+  libosmesa6-dev libglew-dev ffmpeg
 "
 
 missing=""

@@ -75,4 +75,5 @@ set(ISPH2_PLUGIN_FILE "${ISPH2_PLUGIN_FILE}" CACHE INTERNAL "")
 set(ISPH2_PLUGIN_XML "${CMAKE_CURRENT_SOURCE_DIR}/plugin/ISPH2Filters.xml" CACHE INTERNAL "")
 
 add_subdirectory(python)
+add_subdirectory(Rendering)  # OSMesa rendering without X (issue 5)
 add_subdirectory(launchers)
