@@ -1,0 +1,151 @@
+#include "vtkISPH2StateRunner.h"
+
+#include "vtkISPH2StateConversion.h"
+
+#include <algorithm>
+
+namespace isph2vtk
+{
+
+void StateRunner::Reset(const isph2::CaseDefinition& definition, isph2::ParticleSet input)
+{
+  this->Def = definition;
+  this->Input = std::move(input);
+  this->Sim.reset();
+  this->Cache.clear();
+  this->Recency.clear();
+  this->FailedStep = -1;
+  this->FailureMessage.clear();
+  this->Ready = true;
+}
+
+bool StateRunner::RestartIsExact(const isph2::CaseDefinition& def, const isph2::ParticleSet& s)
+{
+  return def.scheme.ppe.alpha <= 0.0 &&
+    std::find(s.kind.begin(), s.kind.end(), isph2::Kind::Piston) == s.kind.end();
+}
+
+bool StateRunner::Matches(const isph2::ParticleSet& s, double t) const
+{
+  const double half = 0.5 * this->Def.time.dt;
+  return s.time >= t - half && s.time < t + half;
+}
+
+const isph2::ParticleSet* StateRunner::FindCached(double t)
+{
+  for (auto& [step, state] : this->Cache)
+  {
+    if (this->Matches(state, t))
+    {
+      this->Recency.remove(step);
+      this->Recency.push_front(step);
+      return &state;
+    }
+  }
+  return nullptr;
+}
+
+void StateRunner::Remember(const isph2::ParticleSet& s)
+{
+  if (this->CacheLimit <= 0)
+  {
+    return;
+  }
+  this->Recency.remove(s.step);
+  this->Recency.push_front(s.step);
+  this->Cache.insert_or_assign(s.step, s);
+  this->SetCacheLimit(this->CacheLimit);
+}
+
+void StateRunner::SetCacheLimit(int count)
+{
+  this->CacheLimit = std::max(count, 0);
+  while (static_cast<int>(this->Cache.size()) > this->CacheLimit)
+  {
+    this->Cache.erase(this->Recency.back());
+    this->Recency.pop_back();
+  }
+}
+
+std::size_t StateRunner::CacheBytes() const
+{
+  std::size_t bytes = 0;
+  for (const auto& entry : this->Cache)
+  {
+    bytes += StateBytes(entry.second);
+  }
+  return bytes;
+}
+
+void StateRunner::Restart(double t)
+{
+  // Latest cached state before t, when starting from it continues the run bit for bit.
+  const isph2::ParticleSet* start = &this->Input;
+  const double before = t - 0.5 * this->Def.time.dt;
+  for (const auto& entry : this->Cache)
+  {
+    const isph2::ParticleSet& s = entry.second;
+    if (s.time < before && s.time > start->time && RestartIsExact(this->Def, s))
+    {
+      start = &s;
+    }
+  }
+  this->Sim.reset(); // free the old solver before building the new one
+  this->Sim = std::make_unique<isph2::Simulation>(this->Def, *start);
+}
+
+AdvanceResult StateRunner::AdvanceTo(double t, const std::function<bool(double)>& progress)
+{
+  AdvanceResult r;
+  const double dt = this->Def.time.dt;
+  if (t < this->Input.time + 0.5 * dt)
+  {
+    r.state = &this->Input; // at or before the start: the input itself
+    r.from_cache = true;
+    return r;
+  }
+  if ((r.state = this->FindCached(t)))
+  {
+    r.from_cache = true;
+    return r;
+  }
+  if (!this->Sim || this->Sim->state().time >= t + 0.5 * dt)
+  {
+    this->Restart(t);
+    r.restarted = true;
+  }
+  const double start = this->Sim->state().time;
+  while (this->Sim->state().time < t - 0.5 * dt)
+  {
+    if (this->FailedStep >= 0 && this->Sim->state().step + 1 == this->FailedStep)
+    {
+      r.failure = this->FailureMessage; // deterministic: it would fail again
+      break;
+    }
+    try
+    {
+      this->Sim->step();
+    }
+    catch (const isph2::NumericalFailure& f)
+    {
+      this->FailedStep = f.step;
+      this->FailureMessage = f.what();
+      r.failure = this->FailureMessage;
+      break;
+    }
+    ++r.steps;
+    if (progress && progress((this->Sim->state().time - start) / (t - start)))
+    {
+      r.aborted = true;
+      break;
+    }
+  }
+  r.state = &this->Sim->state();
+  if (!r.aborted && r.failure.empty())
+  {
+    this->Remember(*r.state);
+  }
+  return r;
+}
+
+} // namespace isph2vtk
