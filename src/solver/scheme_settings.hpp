@@ -42,14 +42,19 @@ struct PpeSettings {
   PpeLaplacian laplacian = PpeLaplacian::Sph2;
   DivergenceForm divergence = DivergenceForm::NearSurface;
   double near_surface_det = 0.8; ///< det L at or below which NearSurface uses the standard form
-  /// Density-invariance term alpha (rho_ref - rho*) / dt^2 added to the source (Asai 2012);
-  /// 0 switches it off. rho* is the kernel-summation density.
+  /// Density-invariance term alpha min(0, rho_ref - rho*) / dt^2 added to the source (Asai
+  /// 2012); 0 switches it off. rho* is the kernel-summation density, rho_ref that of a fully
+  /// supported particle at t = 0. Only compression is corrected: a free surface's kernel
+  /// deficit is not an expansion [choice].
   double alpha = 0.0;
   void validate() const;
 };
 
 struct LinearSolverSettings {
-  LinearSolverKind kind = LinearSolverKind::BicgstabIlut;
+  /// Diagonal preconditioning by default: with the warm start it needs about 60 iterations
+  /// on a 10,000-particle rotating square but no factorisation, and solves in 1/7 of the
+  /// time of ILUT (fill 10, drop 1e-4) and 1/11 of UMFPACK (measured, README).
+  LinearSolverKind kind = LinearSolverKind::BicgstabDiagonal;
   double tolerance = 1e-8; ///< relative residual |b - A x| / |b|
   int max_iterations = 2000;
   double ilut_drop_tolerance = 1e-4;
@@ -90,11 +95,10 @@ struct SchemeSettings {
   void validate() const;
 
   /// I-SPH(2): SPH(2) PPE Laplacian, rho0/dt div v* with the near-surface divergence,
-  /// difference-form pressure gradient with corrected kernel gradients, Marrone + det L,
-  /// BiCGSTAB + ILUT.
+  /// difference-form pressure gradient with corrected kernel gradients, Marrone + det L.
   static SchemeSettings isph2();
   /// Conventional ISPH: Morris Laplacian, stabilised source (alpha = 0.01), standard
-  /// divergence, symmetric pressure gradient, Marrone only, BiCGSTAB + ILUT.
+  /// divergence, symmetric pressure gradient, Marrone only.
   static SchemeSettings conventional();
   /// "isph2" or "conventional"; throws std::invalid_argument otherwise.
   static SchemeSettings preset_named(std::string_view name);

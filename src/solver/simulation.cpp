@@ -7,6 +7,7 @@
 #include "pressure/ppe.hpp"
 #include "solver/step_checks.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -258,7 +259,7 @@ struct Simulation::Impl {
     return v;
   }
 
-  /// Source of lap p = s: rho0/dt div v* (+ alpha (rho_ref - rho*) / dt^2).
+  /// Source of lap p = s: rho0/dt div v* (+ alpha min(0, rho_ref - rho*) / dt^2).
   std::vector<double> pressureSource() const {
     const std::vector<Vec2> v = divergenceVelocity();
     std::vector<double> div;
@@ -275,8 +276,11 @@ struct Simulation::Impl {
       rho_star = summationDensity(next.mass);
     for (std::size_t i = 0; i < div.size(); ++i) {
       div[i] *= rho0 / dt;
+      // Only compression counts: near a free surface the kernel sum is short of rho_ref by
+      // construction (missing neighbours), and acting on that deficit would pull the
+      // surface layers inwards.
       if (alpha > 0.0)
-        div[i] += alpha * (rho_ref - rho_star[i]) / (dt * dt);
+        div[i] += alpha * std::min(0.0, rho_ref - rho_star[i]) / (dt * dt);
     }
     return div;
   }
