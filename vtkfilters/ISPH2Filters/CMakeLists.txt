@@ -7,6 +7,7 @@ vtk_module_add_module(ISPH2::Filters
     vtkISPH2Derivatives
     vtkISPH2Source
     vtkISPH2Step
+    vtkISPH2PressureVisualiser
   SOURCES
     vtkISPH2Conversion.cxx
     vtkISPH2StateConversion.cxx
