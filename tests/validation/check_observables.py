@@ -1,0 +1,95 @@
+#!/usr/bin/python3
+"""Runs one case with the isph2 command and checks its observables against theory or
+reference data. Used by the ctest tests labelled "validation" (long runs, not in CI).
+
+  check_observables.py ISPH2 CASE.toml OUTDIR KIND [--scheme S] [--set k=v ...]
+
+KIND:
+  hydrostatic    after the run: |p_bottom - rho g H| <= 2 %, max speed < 1 % sqrt(g H),
+                 no particle through a wall
+  martin_moyce   surge front Z(T) against reference/dam_break_martin_moyce_n2_surge_front.csv
+                 for T <= 3: prints the error at every reference point; passes when every
+                 point is within 10 % (the scatter between published inviscid SPH runs)
+  taylor_green   velocity error (RMS |v - v_exact| / U) <= 5 % at the end
+The run itself must finish (exit code 0). Prints its figures; exit code 1 on a miss.
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    header, data = rows[0], rows[1:]
+    return [{k: float(v) for k, v in zip(header, r)} for r in data]
+
+
+def check_hydrostatic(rows):
+    last = rows[-1]
+    err = abs(last["p_bottom"] - last["p_bottom_exact"]) / last["p_bottom_exact"]
+    print(f"t = {last['time']:.3f} s: p_bottom {last['p_bottom']:.1f} Pa vs rho g H "
+          f"{last['p_bottom_exact']:.1f} Pa ({100 * err:.3f} %), max speed "
+          f"{last['max_speed']:.3e} m/s (limit {last['speed_limit']:.3e}), through wall "
+          f"{int(last['through_wall'])}")
+    return err <= 0.02 and last["max_speed"] < last["speed_limit"] and last["through_wall"] == 0
+
+
+def check_martin_moyce(rows, reference):
+    ok = True
+    ref = [r for r in read_csv(reference) if r["T"] <= 3.0]
+    print(f"{'T':>6} {'Z ref':>7} {'Z isph2':>8} {'error':>8}")
+    for r in ref:
+        later = [x for x in rows if x["T"] >= r["T"]]
+        if not later:
+            print(f"{r['T']:6.2f} {r['Z']:7.2f} {'(run ended)':>8}")
+            ok = False
+            continue
+        z = later[0]["Z"]
+        err = (z - r["Z"]) / r["Z"]
+        ok = ok and abs(err) <= 0.10
+        print(f"{r['T']:6.2f} {r['Z']:7.2f} {z:8.2f} {100 * err:7.1f}%")
+    return ok
+
+
+def check_taylor_green(rows):
+    last = rows[-1]
+    print(f"t = {last['time']:.3f} s: velocity error {100 * last['velocity_error']:.2f} %, "
+          f"kinetic energy {last['kinetic_energy']:.2f} vs exact "
+          f"{last['kinetic_energy_exact']:.2f} J/m")
+    return last["velocity_error"] <= 0.05
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("isph2")
+    p.add_argument("case")
+    p.add_argument("out")
+    p.add_argument("kind", choices=["hydrostatic", "martin_moyce", "taylor_green"])
+    p.add_argument("--scheme", default="isph2")
+    p.add_argument("--set", action="append", default=[])
+    p.add_argument("--reference", default=os.path.join(
+        os.path.dirname(__file__), "..", "..", "..", "shared", "reference",
+        "dam_break_martin_moyce_n2_surge_front.csv"))
+    a = p.parse_args()
+    cmd = [a.isph2, "run", a.case, "--scheme", a.scheme, "--out", a.out]
+    for s in a.set:
+        cmd += ["--set", s]
+    print(" ".join(cmd), flush=True)
+    run = subprocess.run(cmd)
+    rows = read_csv(os.path.join(a.out, "observables.csv"))
+    if a.kind == "hydrostatic":
+        ok = check_hydrostatic(rows)
+    elif a.kind == "martin_moyce":
+        ok = check_martin_moyce(rows, a.reference)
+    else:
+        ok = check_taylor_green(rows)
+    if run.returncode != 0:
+        print(f"the run ended with exit code {run.returncode}")
+    return 0 if ok and run.returncode == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
