@@ -25,3 +25,67 @@ target_link_libraries(isph2_rendering_tests PRIVATE
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI Catch2::Catch2)
 catch_discover_tests(isph2_rendering_tests TEST_PREFIX "render: "
   PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+# --- pvbatch/pvpython through the launchers ---------------------------------------------
+# compare.py on the coarse rotating square (400 particles, 3 output times, a second per
+# run), rendered with DISPLAY unset through OSMesa; then the same frames through the Xvfb
+# fallback from the same runs, which must give an equivalent image.
+set(_compare "${PROJECT_SOURCE_DIR}/pvpython/compare.py")
+set(_case "${PROJECT_SOURCE_DIR}/cases/rotating_square.toml")
+set(_small --set resolution.dx=0.05 --size 640 360 --range 0 1 --no-gif)
+set(_no_display "DISPLAY=unset:")
+
+add_test(NAME "render: compare.py --help"
+         COMMAND "${_launch}/isph2-pvpython" "${_compare}" --help)
+set_tests_properties("render: compare.py --help" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--isph2-dir" ENVIRONMENT_MODIFICATION "${_no_display}")
+
+add_test(NAME "render: compare.py runs both schemes and renders, DISPLAY unset (OSMesa)"
+         COMMAND "${_launch}/isph2-pvbatch" "${_compare}" "${_case}" --until 0.2
+                 --out "${_out}/osmesa" --isph2-command "$<TARGET_FILE:isph2>" ${_small})
+set_tests_properties("render: compare.py runs both schemes and renders, DISPLAY unset (OSMesa)"
+  PROPERTIES FIXTURES_SETUP render_osmesa TIMEOUT 300
+             ENVIRONMENT_MODIFICATION "${_no_display};ISPH2_RENDER=unset:"
+             PASS_REGULAR_EXPRESSION "frame 3/3 .*compare: wrote [^\n]*compare.mp4")
+
+add_test(NAME "render: OSMesa frame: size, not blank, both panels, colour range"
+         COMMAND "${_launch}/isph2-python" "${_here}/check_frame.py"
+                 "${_out}/osmesa/frames/frame_0002.png" "${_out}/osmesa/compare.json"
+                 --size 640 360 --range 0 1 --render osmesa --video)
+set_tests_properties("render: OSMesa frame: size, not blank, both panels, colour range"
+  PROPERTIES FIXTURES_REQUIRED render_osmesa)
+
+find_program(ISPH2_XVFB_RUN_FOR_RENDER xvfb-run)
+if(ISPH2_XVFB_RUN_FOR_RENDER)
+  add_test(NAME "render: compare.py reads existing runs under the Xvfb fallback"
+           COMMAND "${_launch}/isph2-pvbatch" "${_compare}"
+                   --isph2-dir "${_out}/osmesa/isph2"
+                   --conventional-dir "${_out}/osmesa/conventional"
+                   --out "${_out}/xvfb" --no-video ${_small})
+  set_tests_properties("render: compare.py reads existing runs under the Xvfb fallback"
+    PROPERTIES FIXTURES_REQUIRED render_osmesa FIXTURES_SETUP render_xvfb TIMEOUT 300
+               ENVIRONMENT_MODIFICATION "${_no_display};ISPH2_RENDER=set:xvfb")
+  add_test(NAME "render: Xvfb frame equals the OSMesa frame within tolerance"
+           COMMAND "${_launch}/isph2-python" "${_here}/check_frame.py"
+                   "${_out}/xvfb/frames/frame_0002.png" "${_out}/xvfb/compare.json"
+                   --size 640 360 --range 0 1 --render xvfb
+                   --reference "${_out}/osmesa/frames/frame_0002.png")
+  set_tests_properties("render: Xvfb frame equals the OSMesa frame within tolerance"
+    PROPERTIES FIXTURES_REQUIRED "render_osmesa;render_xvfb")
+endif()
+
+# A run that ended early: I-SPH(2) only to t = 0.1, conventional to 0.2. The I-SPH(2)
+# panel keeps its last state, and the script says so.
+add_test(NAME "render: short run for the early-end test"
+         COMMAND "$<TARGET_FILE:isph2>" run "${_case}" --set resolution.dx=0.05
+                 --until 0.1 --out "${_out}/short")
+set_tests_properties("render: short run for the early-end test"
+  PROPERTIES FIXTURES_SETUP render_short)
+add_test(NAME "render: compare.py renders a run that ended early and says so"
+         COMMAND "${_launch}/isph2-pvbatch" "${_compare}" --isph2-dir "${_out}/short"
+                 --conventional-dir "${_out}/osmesa/conventional"
+                 --out "${_out}/early" --no-video ${_small})
+set_tests_properties("render: compare.py renders a run that ended early and says so"
+  PROPERTIES FIXTURES_REQUIRED "render_osmesa;render_short" TIMEOUT 300
+             ENVIRONMENT_MODIFICATION "${_no_display}"
+             PASS_REGULAR_EXPRESSION "isph2 ended at t = 0.1000 s.*frame 3/3")

@@ -1,5 +1,10 @@
 # build/bin/isph2-pvpython, isph2-pvbatch, isph2-python: the tools with PYTHONPATH,
-# PV_PLUGIN_PATH and ISPH2_PLUGIN set for this build tree.
+# PV_PLUGIN_PATH and ISPH2_PLUGIN set for this build tree. pvpython and pvbatch also get a
+# renderer without X when DISPLAY is unset: OSMesa (ISPH2_RENDERING_LIBRARY_FILE, preloaded)
+# or Xvfb; ISPH2_RENDER=auto|osmesa|xvfb|x chooses (see launcher.sh.in).
+if(NOT DEFINED ISPH2_RENDERING_LIBRARY_FILE)
+  set(ISPH2_RENDERING_LIBRARY_FILE "")
+endif()
 find_program(ISPH2_PVPYTHON pvpython REQUIRED)
 find_program(ISPH2_PVBATCH pvbatch REQUIRED)
 # Debian's python3, which sees ParaView's vtkmodules (the pyenv python on PATH does not).
