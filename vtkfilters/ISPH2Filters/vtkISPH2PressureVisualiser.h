@@ -97,6 +97,9 @@ public:
   vtkGetMacro(NumberOfIsobars, int);
   ///@}
 
+  /// Input data without a pipeline connection (a state).
+  void SetInputData(vtkDataObject* input) { this->SetInputDataObject(0, input); }
+
   /// The image (output 0) and the isobars (output 1).
   vtkImageData* GetImageOutput();
   vtkPolyData* GetIsobarOutput();
