@@ -5,6 +5,7 @@
 #include "cases/case_loader.hpp"
 #include "cases/scene_builder.hpp"
 
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationStringKey.h"
 #include "vtkInformationVector.h"
@@ -15,7 +16,36 @@
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkISPH2Source);
-vtkInformationKeyMacro(vtkISPH2Source, CASE_TOML, String);
+
+namespace
+{
+/// A string key that travels downstream with the pipeline information, through filters
+/// that know nothing of it (ParaView puts a vtkPVPostFilter after every output port), as
+/// vtkInformationDataObjectMetaDataKey does.
+class CaseTomlKey : public vtkInformationStringKey
+{
+public:
+  CaseTomlKey(const char* name, const char* location)
+    : vtkInformationStringKey(name, location)
+  {
+  }
+  void CopyDefaultInformation(
+    vtkInformation* request, vtkInformation* fromInfo, vtkInformation* toInfo) override
+  {
+    if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+    {
+      this->ShallowCopy(fromInfo, toInfo);
+    }
+  }
+};
+} // namespace
+
+vtkInformationStringKey* vtkISPH2Source::CASE_TOML()
+{
+  // Made once and never deleted, like the keys of vtkInformationKeyMacro.
+  static vtkInformationStringKey* key = new CaseTomlKey("CASE_TOML", "vtkISPH2Source");
+  return key;
+}
 
 namespace
 {
