@@ -4,6 +4,8 @@
 #include <Eigen/UmfPackSupport>
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace isph2 {
 namespace {
@@ -16,10 +18,12 @@ SolveReport finalReport(const SparseMatrix& A, const Eigen::VectorXd& b, const E
   const double bnorm = b.norm();
   r.residual = bnorm > 0.0 ? (b - A * x).norm() / bnorm : (A * x).norm();
   r.converged = std::isfinite(r.residual) && r.residual <= tolerance;
-  if (!r.converged)
-    r.message = "relative residual " + std::to_string(r.residual) + " after " +
-                std::to_string(iterations) + " iterations (tolerance " +
-                std::to_string(tolerance) + ")";
+  if (!r.converged) {
+    std::ostringstream m;
+    m << "relative residual " << std::scientific << std::setprecision(3) << r.residual
+      << " after " << iterations << " iterations (tolerance " << tolerance << ")";
+    r.message = m.str();
+  }
   return r;
 }
 
