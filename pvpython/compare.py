@@ -70,7 +70,7 @@ def parse_args(argv):
     p.add_argument("--style", choices=["gaussian", "points", "spheres"], default="gaussian",
                    help="particles as Point Gaussian splats shaded as spheres, flat "
                    "points, or points rendered as spheres (default: %(default)s; "
-                   "'spheres' loses the left half of each view under OSMesa, use it with "
+                   "'spheres' renders incompletely under OSMesa: use it with "
                    "ISPH2_RENDER=xvfb)")
     p.add_argument("--arrange", choices=["auto", "side-by-side", "stacked"], default="auto",
                    help="panels left/right or top/bottom; auto takes the one that shows "
@@ -549,8 +549,11 @@ def main(argv=None):
         len(scene.times), args.size[0], args.size[1], scene.arrangement, args.field,
         scene.range[0], scene.range[1], os.environ.get("ISPH2_RENDER", "?")), flush=True)
     if args.style == "spheres" and os.environ.get("ISPH2_RENDER") == "osmesa":
-        print("compare: WARNING: --style spheres under OSMesa loses the left half of each "
-              "view (a known problem); use --style gaussian or ISPH2_RENDER=xvfb")
+        # Seen with ParaView 5.11 + OSMesa (Mesa 22.3): points rendered as spheres lose
+        # fragments (all left of the view's centre with the light kit, all of them when
+        # coloured by an array); plain VTK with the same window, and Xvfb, are fine.
+        print("compare: WARNING: --style spheres renders incompletely under OSMesa; use "
+              "--style gaussian (the default) or ISPH2_RENDER=xvfb", flush=True)
 
     start = time.time()
     records = []
