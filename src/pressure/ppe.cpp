@@ -1,5 +1,6 @@
 #include "pressure/ppe.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace isph2 {
@@ -91,6 +92,7 @@ void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::si
   triplets.emplace_back(row, row, 1.0);
   if (!(weight > 0.0))
     return; // fluid only at the edge of the support: p = 0
+  double approach = 0.0;
   for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
     const std::size_t f = g.neighbours.indices[k];
     if (in.kind[f] != Kind::Fluid)
@@ -98,11 +100,14 @@ void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::si
     const double a = g.w_ij[k] / weight;
     if (in.gravity)
       rhs -= a * in.density * in.gravity->dot(g.r_ij[k]); // r_ij = r_f - r_w
-    if (!in.velocity.empty())
-      rhs += a * approachPressure(in, i, f, g.r_ij[k]);
+    // Interior fluid rows see the wall through the divergence of v*; free-surface fluid has
+    // no PPE row, so its approach is stopped here.
+    if (!in.velocity.empty() && in.free_surface[f])
+      approach += a * approachPressure(in, i, f, g.r_ij[k]);
     if (s.role[f] == PpeRole::Unknown)
       triplets.emplace_back(row, static_cast<int>(s.row_of[f]), -a);
   }
+  rhs += approach;
 }
 
 /// With no Dirichlet condition anywhere (periodic box) the pressure is defined up to a

@@ -234,28 +234,16 @@ struct Simulation::Impl {
   }
 
   // --- helpers ----------------------------------------------------------------------------
-  /// The velocity field whose divergence drives the PPE. Wall particles take the Shepard
-  /// mean of their fluid neighbours' v*: the wall rows of the PPE already carry the wall
-  /// condition (weight of the water and no penetration), so the fluid must not also see a
-  /// velocity jump at the wall, which would count the wall twice.
+  /// The velocity field whose divergence drives the PPE. Walls take their own velocity plus
+  /// dt g: the wall rows already hold the weight of the water (dp/dn = rho g . n), so fluid
+  /// at rest on a wall sees no divergence there, while fluid moving into or away from a
+  /// wall does.
   std::vector<Vec2> divergenceVelocity() const {
     std::vector<Vec2> v = next.velocity;
-    const auto& nl = geometry.neighbours;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (next.kind[i] == Kind::Fluid)
-        continue;
-      Vec2 sum = Vec2::Zero();
-      double weight = 0.0;
-      for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
-        if (next.kind[nl.indices[k]] == Kind::Fluid) {
-          sum += geometry.w_ij[k] * next.velocity[nl.indices[k]];
-          weight += geometry.w_ij[k];
-        }
-      if (weight > 0.0)
-        v[i] = sum / weight;
-      else if (def.physics.gravity)
-        v[i] += def.time.dt * *def.physics.gravity;
-    }
+    if (def.physics.gravity)
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (next.kind[i] != Kind::Fluid)
+          v[i] += def.time.dt * *def.physics.gravity;
     return v;
   }
 
