@@ -51,3 +51,46 @@ if(ISPH2_BUILD_PARAVIEW_PLUGIN)
                        PROPERTIES PASS_REGULAR_EXPRESSION "--shape")
 endif()
 set_tests_properties("python: import isph2 (pvbatch)" PROPERTIES TIMEOUT 120)
+
+# The pvpython pipeline scripts on the hydrostatic tank at dx = 5 cm (156 particles), then a
+# check of what they wrote.
+if(ISPH2_BUILD_PARAVIEW_PLUGIN)
+  set(_pv "${PROJECT_SOURCE_DIR}/pvpython")
+  set(_small hydrostatic --dx 0.05 --interval 0.05)
+  add_test(NAME "python: run_case.py writes a .vtp series"
+           COMMAND "${_launch}/isph2-pvpython" "${_pv}/run_case.py" ${_small} --until 0.1
+                   --out "${_out}/pipeline/run_vtp")
+  add_test(NAME "python: run_case.py writes an H5Part file"
+           COMMAND "${_launch}/isph2-pvpython" "${_pv}/run_case.py" ${_small} --until 0.1
+                   --format h5part --out "${_out}/pipeline/run_h5part")
+  add_test(NAME "python: extract_observables.py with stock filters"
+           COMMAND "${_launch}/isph2-pvpython" "${_pv}/extract_observables.py" ${_small}
+                   --until 0.2 --probe 0.25 0.15 --csv "${_out}/pipeline/observables_pv.csv")
+  set_tests_properties("python: run_case.py writes a .vtp series"
+                       "python: run_case.py writes an H5Part file"
+                       "python: extract_observables.py with stock filters"
+                       PROPERTIES FIXTURES_SETUP pipeline_scripts)
+  add_test(NAME "python: pipeline script outputs read back"
+           COMMAND "${_launch}/isph2-pvpython" "${_here}/check_pipeline_outputs.py"
+                   "${_out}/pipeline")
+  set_tests_properties("python: pipeline script outputs read back"
+                       PROPERTIES FIXTURES_REQUIRED pipeline_scripts)
+  # The animation scene drives the step forwards, then back through the cache.
+  add_test(NAME "python: animate_case.py steps through time with the animation scene"
+           COMMAND "${_launch}/isph2-pvbatch" "${_pv}/animate_case.py" ${_small} --until 0.1
+                   --back --png "${_out}/pipeline/frames" --resolution 320 240)
+  set_tests_properties("python: animate_case.py steps through time with the animation scene"
+                       PROPERTIES PASS_REGULAR_EXPRESSION
+                       "frame t = 0 +simulated 0 +steps 100 +cache hits 3")
+  add_test(NAME "python: run_case.py reports a bad case with exit code 2"
+           COMMAND "${_launch}/isph2-pvpython" "${_pv}/run_case.py" hydrostatic
+                   --set resolution.nope=1 --out "${_out}/pipeline/bad")
+  set_tests_properties("python: run_case.py reports a bad case with exit code 2"
+                       PROPERTIES WILL_FAIL TRUE)
+  foreach(_script run_case animate_case extract_observables)
+    add_test(NAME "python: ${_script}.py --help"
+             COMMAND "${_launch}/isph2-pvpython" "${_pv}/${_script}.py" --help)
+    set_tests_properties("python: ${_script}.py --help"
+                         PROPERTIES PASS_REGULAR_EXPRESSION "--dx")
+  endforeach()
+endif()

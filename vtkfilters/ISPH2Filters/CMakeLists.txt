@@ -8,6 +8,7 @@ vtk_module_add_module(ISPH2::Filters
     vtkISPH2Source
     vtkISPH2Step
     vtkISPH2PressureVisualiser
+    vtkISPH2H5PartWriter
   SOURCES
     vtkISPH2Conversion.cxx
     vtkISPH2StateConversion.cxx
@@ -16,7 +17,8 @@ vtk_module_add_module(ISPH2::Filters
     vtkISPH2Conversion.h
     vtkISPH2StateConversion.h
     vtkISPH2StateRunner.h)
-vtk_module_link(ISPH2::Filters PRIVATE ISPH2::core)
+# isph2_io links ParaView's own HDF5 build (libhdf5_openmpi), so pvpython loads one HDF5.
+vtk_module_link(ISPH2::Filters PRIVATE ISPH2::core ISPH2::io)
 # Built-in scene names (vtkISPH2Source CaseFile = "hydrostatic") are the source tree's cases.
 vtk_module_definitions(ISPH2::Filters PRIVATE "ISPH2_CASES_DIR=\"${PROJECT_SOURCE_DIR}/cases\"")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
