@@ -17,7 +17,6 @@ DISPLAY is unset, ISPH2_RENDER=xvfb for the Xvfb fallback):
     build/bin/isph2-pvbatch pvpython/compare.py cases/dam_break_mm2.toml --out out/compare
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -63,8 +62,8 @@ def parse_args(argv):
                    help="colour by velocity magnitude or pressure (default: %(default)s)")
     p.add_argument("--range", type=float, nargs=2, metavar=("MIN", "MAX"),
                    help="colour range, the same for both panels (default: 0 to the "
-                   "largest value of either run: max_speed of diagnostics.csv, or the "
-                   "frames' pressure)")
+                   "largest speed, or the pressure range, of the fluid in the frames of "
+                   "either run)")
     p.add_argument("--colormap", default="Turbo",
                    help="ParaView colour-map preset (default: %(default)s)")
     p.add_argument("--style", choices=["gaussian", "points", "spheres"], default="gaussian",
@@ -163,23 +162,6 @@ def prepare_runs(args):
     return runs
 
 
-def diagnostics_max(directory, column):
-    """Largest value of a diagnostics.csv column, or None."""
-    path = os.path.join(directory, "diagnostics.csv")
-    if not os.path.isfile(path):
-        return None
-    best = None
-    with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            try:
-                value = float(row[column])
-            except (KeyError, TypeError, ValueError):
-                continue
-            if math.isfinite(value) and (best is None or value > best):
-                best = value
-    return best
-
-
 # --- frame times ---------------------------------------------------------------------------
 
 def frame_times(times_by_scheme, every, max_frames):
@@ -208,8 +190,9 @@ def state_time(times, t):
 class Panel(object):
     """One scheme's view: reader, fluid/wall/free-surface displays, label, stop note."""
 
-    def __init__(self, pvs, scheme, directory, args):
+    def __init__(self, pvs, scheme, directory, args, exit_code=None):
         self.scheme = scheme
+        self.exit_code = exit_code  # of `isph2 run`, None when the output was only read
         self.reader = pvs.H5PartReader(FileName=os.path.join(directory, "particles.h5"))
         if hasattr(self.reader, "GenerateVertexCells"):
             self.reader.GenerateVertexCells = 1
@@ -265,8 +248,11 @@ class Panel(object):
         """Shows the state at frame time t; returns the time of the state shown."""
         shown = state_time(self.times, t)
         self.view.ViewTime = shown
-        if t > self.times[-1] + 1e-9 * max(1.0, abs(t)):
-            self.note.Text = "run stopped at t = %.3f s" % self.times[-1]
+        eps = 1e-9 * max(1.0, abs(t))
+        failed = self.exit_code == 3
+        if t > self.times[-1] + eps or (failed and t >= self.times[-1] - eps):
+            self.note.Text = "run stopped at t = %.3f s%s" % (
+                self.times[-1], " (numerical failure)" if failed else "")
         else:
             self.note.Text = ""
         return shown
@@ -307,24 +293,22 @@ def particle_spacing(pvs, reader, t):
     return math.sqrt(max((bounds[1] - bounds[0]) * (bounds[3] - bounds[2]), 1e-12) / n)
 
 
-def colour_range(pvs, args, panels, runs):
+def colour_range(pvs, args, panels, times):
+    """The colour range: --range, else from 0 (velocity) or the smallest pressure to the
+    largest value in the fluid of the states shown, over both runs."""
     if args.range:
         return tuple(args.range)
-    if args.field == "velocity":
-        top = [diagnostics_max(runs[s][0], "max_speed") for s in SCHEMES]
-        top = [v for v in top if v is not None]
-        if top:
-            return (0.0, max(max(top), 1e-12))
-    # Pressure (or no diagnostics): the frames themselves.
     lo, hi = None, None
-    component = -1 if args.field == "velocity" else 0
+    component = -1 if args.field == "velocity" else 0  # -1: magnitude
     for panel in panels:
-        for t in panel.times:
+        for t in sorted(set(state_time(panel.times, t) for t in times)):
             panel.fluid.UpdatePipeline(t)
             array = panel.fluid.PointData[args.field]
             if array is None:
                 continue
             a, b = array.GetRange(component)
+            if not (math.isfinite(a) and math.isfinite(b)):
+                continue
             lo = a if lo is None else min(lo, a)
             hi = b if hi is None else max(hi, b)
     if lo is None:
@@ -373,7 +357,7 @@ class Scene(object):
         import paraview.simple as pvs
         self.pvs = pvs
         self.args = args
-        self.panels = [Panel(pvs, s, runs[s][0], args) for s in SCHEMES]
+        self.panels = [Panel(pvs, s, runs[s][0], args, runs[s][1]) for s in SCHEMES]
         self.bounds = domain_bounds(self.panels)
         self.arrangement = choose_arrangement(args, self.bounds)
         self.layout = pvs.CreateLayout("isph2 compare")
@@ -390,7 +374,7 @@ class Scene(object):
 
         self.times = frame_times({p.scheme: p.times for p in self.panels}, args.every,
                                  args.max_frames)
-        self.range = colour_range(pvs, args, self.panels, runs)
+        self.range = colour_range(pvs, args, self.panels, self.times)
         self.lut = self.colour_map()
         self.dx = particle_spacing(pvs, self.panels[0].reader, self.panels[0].times[0])
         self.frame_camera()
@@ -466,6 +450,9 @@ class Scene(object):
             for display in (panel.fluid_display, panel.walls_display):
                 if display is not None:
                     display.PointSize = point_size
+                    # Discs of diameter dx: neighbours touch. Larger, overlapping splats
+                    # (at the same depth) make the pixels where they meet differ between
+                    # OSMesa and Xvfb.
                     display.GaussianRadius = 0.5 * self.dx
             if panel.surface_display is not None:
                 # In front of the fluid (the camera looks down -z), a third of its size.
@@ -541,10 +528,13 @@ def main(argv=None):
         if old.startswith("frame_") and old.endswith(".png"):
             os.remove(os.path.join(frames_dir, old))
     ends = {p.scheme: p.times[-1] for p in scene.panels}
+    last = max(ends.values())
     for scheme, (directory, rc) in runs.items():
-        if rc == 3 or ends[scheme] < max(ends.values()) - 1e-9:
-            print("compare: %s ended at t = %.4f s (the other run reaches %.4f s); its "
-                  "panel keeps that state" % (scheme, ends[scheme], max(ends.values())))
+        if rc == 3 or ends[scheme] < last - 1e-9:
+            print("compare: %s ended at t = %.4f s%s%s" % (
+                scheme, ends[scheme], " (numerical failure)" if rc == 3 else "",
+                "; its panel keeps that state to t = %.4f s" % last
+                if ends[scheme] < last - 1e-9 else ""), flush=True)
     print("compare: %d frames of %dx%d (%s), %s range %.4g to %.4g, rendering: %s" % (
         len(scene.times), args.size[0], args.size[1], scene.arrangement, args.field,
         scene.range[0], scene.range[1], os.environ.get("ISPH2_RENDER", "?")), flush=True)

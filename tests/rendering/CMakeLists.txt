@@ -88,4 +88,4 @@ add_test(NAME "render: compare.py renders a run that ended early and says so"
 set_tests_properties("render: compare.py renders a run that ended early and says so"
   PROPERTIES FIXTURES_REQUIRED "render_osmesa;render_short" TIMEOUT 300
              ENVIRONMENT_MODIFICATION "${_no_display}"
-             PASS_REGULAR_EXPRESSION "isph2 ended at t = 0.1000 s.*frame 3/3")
+             PASS_REGULAR_EXPRESSION "isph2 ended at t = 0.1000 s; its panel keeps that state.*frame 3/3")
