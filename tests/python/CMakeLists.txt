@@ -75,6 +75,14 @@ if(ISPH2_BUILD_PARAVIEW_PLUGIN)
                    "${_out}/pipeline")
   set_tests_properties("python: pipeline script outputs read back"
                        PROPERTIES FIXTURES_REQUIRED pipeline_scripts)
+  add_test(NAME "python: state proxies ISPH2Source, ISPH2Step, ISPH2PressureVisualiser"
+           COMMAND "${_launch}/isph2-pvpython" "${_here}/test_state_proxies.py")
+  # The overhead measurement itself, on a tiny run (the real one: see its docstring).
+  add_test(NAME "python: measure_overhead.py runs"
+           COMMAND "${_launch}/isph2-pvpython" "${_pv}/measure_overhead.py"
+                   --isph2 "$<TARGET_FILE:isph2>" --dx 0.05 --until 0.05 --repeat 1)
+  set_tests_properties("python: measure_overhead.py runs" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bytes per particle")
   # The animation scene drives the step forwards, then back through the cache.
   add_test(NAME "python: animate_case.py steps through time with the animation scene"
            COMMAND "${_launch}/isph2-pvbatch" "${_pv}/animate_case.py" ${_small} --until 0.1
@@ -87,7 +95,7 @@ if(ISPH2_BUILD_PARAVIEW_PLUGIN)
                    --set resolution.nope=1 --out "${_out}/pipeline/bad")
   set_tests_properties("python: run_case.py reports a bad case with exit code 2"
                        PROPERTIES WILL_FAIL TRUE)
-  foreach(_script run_case animate_case extract_observables)
+  foreach(_script run_case animate_case extract_observables measure_overhead)
     add_test(NAME "python: ${_script}.py --help"
              COMMAND "${_launch}/isph2-pvpython" "${_pv}/${_script}.py" --help)
     set_tests_properties("python: ${_script}.py --help"

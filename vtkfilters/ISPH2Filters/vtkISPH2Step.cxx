@@ -7,12 +7,15 @@
 #include "cases/case_loader.hpp"
 #include "solver/observables.hpp"
 
+#include "vtkAbstractArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -229,6 +232,30 @@ isph2::CaseOverrides Overrides(vtkISPH2Step* self, const std::vector<std::string
   return o;
 }
 
+/// What the input's data is: its arrays and their modification times. Shallow copies keep
+/// both (ParaView re-executes the post filter after the source with every time request,
+/// which gives the step a new data object but the same arrays), new data does not.
+std::string InputIdentity(vtkPolyData* input)
+{
+  std::ostringstream id;
+  const auto add = [&id](vtkAbstractArray* a) {
+    if (a)
+    {
+      id << a << ":" << a->GetMTime() << " ";
+    }
+  };
+  add(input->GetPoints() ? input->GetPoints()->GetData() : nullptr);
+  for (int k = 0; k < input->GetPointData()->GetNumberOfArrays(); ++k)
+  {
+    add(input->GetPointData()->GetAbstractArray(k));
+  }
+  for (int k = 0; k < input->GetFieldData()->GetNumberOfArrays(); ++k)
+  {
+    add(input->GetFieldData()->GetAbstractArray(k));
+  }
+  return id.str();
+}
+
 /// The case: CaseFile, else the document vtkISPH2Source published (information key, or
 /// field data when other filters stand in between). Throws isph2::CaseError.
 isph2::LoadedCase LoadCase(const char* caseFile, vtkInformation* inInfo, vtkPolyData* input,
@@ -369,10 +396,9 @@ bool vtkISPH2Step::Prepare(vtkInformation* inInfo, vtkPolyData* input)
   }
   const isph2::LoadedCase c = LoadCase(this->CaseFile, inInfo, input,
     Overrides(this, this->Settings));
-  std::ostringstream key;
-  key << c.effective_toml << "\n# input " << input << " " << input->GetMTime();
+  const std::string key = c.effective_toml + "\n# input " + InputIdentity(input);
   in.SetupTime.Modified();
-  if (key.str() == in.Key)
+  if (key == in.Key)
   {
     return true;
   }
@@ -386,7 +412,7 @@ bool vtkISPH2Step::Prepare(vtkInformation* inInfo, vtkPolyData* input)
   }
   in.Runner.Reset(c.definition, std::move(state));
   in.EffectiveToml = c.effective_toml;
-  in.Key = key.str();
+  in.Key = key;
   return true;
 }
 

@@ -20,8 +20,9 @@
  * before is served from a bounded cache (MaxCachedStates, least recently used evicted)
  * without stepping; otherwise it restarts, from the latest cached state before t when that
  * is exact (no density-invariance term alpha, no piston: the solver's only carried state
- * is then the particle set), else from the input. A change of the input, of CaseFile or of
- * any parameter that changes the effective case discards the simulation and the cache.
+ * is then the particle set), else from the input. New input data (new arrays: a shallow
+ * copy is the same data), or a change of CaseFile or of any parameter that changes the
+ * effective case, discards the simulation and the cache.
  * Progress is reported per step (UpdateProgress); an abort stops at the current step.
  *
  * A numerical failure is a VTK error with the core's message (the one `isph2 run` prints),
