@@ -75,7 +75,7 @@ def parse_args(argv):
                    help="panels left/right or top/bottom; auto takes the one that shows "
                    "the domain larger (default: %(default)s)")
     p.add_argument("--free-surface", action="store_true",
-                   help="mark the particles flagged free_surface (black dots)")
+                   help="mark the particles flagged free_surface (white dots)")
     p.add_argument("--no-walls", action="store_true", help="hide wall/dummy particles")
     p.add_argument("--every", type=int, default=1, metavar="K",
                    help="render every K-th output time (default: %(default)s)")
@@ -229,8 +229,11 @@ class Panel(object):
             self.surface_display = pvs.Show(self.surface, view)
             style_points(self.surface_display, args.style)
             self.surface_display.ColorArrayName = ["POINTS", ""]
+            # White: the one colour the colour maps and the walls do not use.
             self.surface_display.AmbientColor = self.surface_display.DiffuseColor = \
-                [0.0, 0.0, 0.0]
+                [1.0, 1.0, 1.0]
+            if args.style == "gaussian":
+                self.surface_display.ShaderPreset = "Plain circle"
 
         self.label = pvs.Text(Text=LABELS.get(scheme, scheme))
         label_display = pvs.Show(self.label, view)
@@ -458,7 +461,7 @@ class Scene(object):
                 # In front of the fluid (the camera looks down -z), a third of its size.
                 panel.surface_display.Position = [0.0, 0.0, 1e-3 * scale]
                 panel.surface_display.PointSize = max(1.0, 0.4 * point_size)
-                panel.surface_display.GaussianRadius = 0.2 * self.dx
+                panel.surface_display.GaussianRadius = 0.25 * self.dx
         self.point_size = point_size
         self.pixels_per_metre = pixels_per_metre
 
