@@ -42,10 +42,10 @@ struct PpeSettings {
   PpeLaplacian laplacian = PpeLaplacian::Sph2;
   DivergenceForm divergence = DivergenceForm::NearSurface;
   double near_surface_det = 0.8; ///< det L at or below which NearSurface uses the standard form
-  /// Density-invariance term alpha min(0, rho_ref - rho*) / dt^2 added to the source (Asai
-  /// 2012); 0 switches it off. rho* is the kernel-summation density, rho_ref that of a fully
-  /// supported particle at t = 0. Only compression is corrected: a free surface's kernel
-  /// deficit is not an expansion [choice].
+  /// Density-invariance term alpha (rho_ref - rho*) / dt^2 added to the source (Asai 2012);
+  /// 0 switches it off. rho* is the kernel-summation density, rho_ref that of a fully
+  /// supported particle at t = 0. Near the surface (det L <= near_surface_det) only
+  /// compression is corrected: a truncated kernel's deficit is not an expansion [choice].
   double alpha = 0.0;
   void validate() const;
 };

@@ -61,6 +61,9 @@ struct Simulation::Impl {
   StepDiagnostics diag;
   Kernel kernel;
   double w_dx, rho_ref = 0.0;
+  /// det L at or below which a particle is near the free surface; -1 when the case has no
+  /// free surface (surface method none), where a low det L only means disorder.
+  double near_surface_det;
   bool viscous, sph2_needed;
   std::vector<std::int64_t> mirror;
   std::vector<Vec2> wall_normal;
@@ -76,7 +79,10 @@ struct Simulation::Impl {
         viscous(d.physics.kinematic_viscosity > 0.0),
         sph2_needed(needsSph2(d.scheme, viscous)), mirror(dummyMirrors(state)),
         wall_normal(wallNormals(state, kernelSupport(kernel))),
-        solver(makeLinearSolver(d.scheme.solver)) {
+        solver(makeLinearSolver(d.scheme.solver)),
+        near_surface_det(d.scheme.surface.method == SurfaceMethod::None
+                             ? -1.0
+                             : d.scheme.ppe.near_surface_det) {
     def.validate();
     state.checkConsistent();
     rho_ref = referenceDensity();
@@ -247,7 +253,8 @@ struct Simulation::Impl {
     return v;
   }
 
-  /// Source of lap p = s: rho0/dt div v* (+ alpha min(0, rho_ref - rho*) / dt^2).
+  /// Source of lap p = s: rho0/dt div v* (+ alpha (rho_ref - rho*) / dt^2, compression only
+  /// near the surface).
   std::vector<double> pressureSource() const {
     const std::vector<Vec2> v = divergenceVelocity();
     std::vector<double> div;
@@ -255,7 +262,7 @@ struct Simulation::Impl {
     case DivergenceForm::Standard: div = divergenceStandard(geometry, v); break;
     case DivergenceForm::Corrected: div = divergenceCorrected(geometry, v); break;
     case DivergenceForm::NearSurface:
-      div = divergenceNearSurface(geometry, v, def.scheme.ppe.near_surface_det);
+      div = divergenceNearSurface(geometry, v, near_surface_det);
       break;
     }
     const double rho0 = def.physics.density, dt = def.time.dt, alpha = def.scheme.ppe.alpha;
@@ -264,11 +271,15 @@ struct Simulation::Impl {
       rho_star = summationDensity(next.mass);
     for (std::size_t i = 0; i < div.size(); ++i) {
       div[i] *= rho0 / dt;
-      // Only compression counts: near a free surface the kernel sum is short of rho_ref by
-      // construction (missing neighbours), and acting on that deficit would pull the
-      // surface layers inwards.
-      if (alpha > 0.0)
-        div[i] += alpha * std::min(0.0, rho_ref - rho_star[i]) / (dt * dt);
+      // Near a free surface (det L <= near_surface_det) only compression counts: there the
+      // kernel sum is short of rho_ref by construction (missing neighbours), and acting on
+      // that deficit would pull the surface layers inwards.
+      if (alpha > 0.0) {
+        double deviation = rho_ref - rho_star[i];
+        if (geometry.det_L[i] <= near_surface_det)
+          deviation = std::min(0.0, deviation);
+        div[i] += alpha * deviation / (dt * dt);
+      }
     }
     return div;
   }
