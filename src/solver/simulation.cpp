@@ -61,20 +61,21 @@ struct Simulation::Impl {
   StepDiagnostics diag;
   Kernel kernel;
   double w_dx, rho_ref = 0.0;
-  /// det L at or below which a particle is near the free surface; -1 when the case has no
-  /// free surface (surface method none), where a low det L only means disorder.
-  double near_surface_det;
   bool viscous, sph2_needed;
   std::vector<std::int64_t> mirror;
   std::vector<Vec2> wall_normal;
   std::unique_ptr<LinearSolver> solver;
+  /// det L at or below which a particle is near the free surface; -1 when the case has no
+  /// free surface (surface method none), where a low det L only means disorder.
+  double near_surface_det;
   Geometry geometry; ///< geometry of the positions the current phase works on
   Sph2Geometry sph2;
   PpeSystem ppe;
   std::vector<Vec2> start_position;
 
   Impl(const CaseDefinition& d, ParticleSet initial)
-      : def(d), state(std::move(initial)), kernel(makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx)),
+      : def(d), state(std::move(initial)),
+        kernel(makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx)),
         w_dx(std::visit([&](const auto& k) { return k.w(d.dx); }, kernel)),
         viscous(d.physics.kinematic_viscosity > 0.0),
         sph2_needed(needsSph2(d.scheme, viscous)), mirror(dummyMirrors(state)),
@@ -149,8 +150,13 @@ struct Simulation::Impl {
   }
 
   PpeInputs ppeInputs() const {
-    PpeInputs in{next.kind, next.free_surface, mirror, next.position, def.physics.gravity,
-                 def.physics.density};
+    PpeInputs in;
+    in.kind = next.kind;
+    in.free_surface = next.free_surface;
+    in.mirror = mirror;
+    in.position = next.position;
+    in.gravity = def.physics.gravity;
+    in.density = def.physics.density;
     in.velocity = next.velocity;
     in.wall_normal = wall_normal;
     in.dt = def.time.dt;
