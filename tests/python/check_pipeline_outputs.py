@@ -9,6 +9,7 @@ import json
 import os
 import sys
 
+from vtkmodules.vtkCommonDataModel import vtkDataObject
 import paraview.simple as pvs
 
 ARRAYS = ("velocity", "pressure", "density", "volume", "mass", "kind", "free_surface",
@@ -51,6 +52,21 @@ def check_h5part(out):
     data = at_time(reader, reader.TimestepValues[-1])
     assert data.GetNumberOfPoints() == 156, data.GetNumberOfPoints()
     assert data.GetPointData().GetArray("pressure") is not None
+    # A state read back is a valid ISPH2Step input (the case from CaseFile).
+    import isph2
+    isph2.load_plugin(ns=globals())
+    step = ISPH2Step(Input=reader, CaseFile="hydrostatic",  # noqa: F821
+                     Settings=["resolution.dx=0.05"])
+    # The step asks its input for no time, so the reader gives the frame it has: the step
+    # starts from that frame's time (the reader's DATA_TIME_STEP).
+    start = step.GetClientSideObject()
+    state = at_time(step, 0.2)
+    t0 = start.GetInputDataObject(0, 0).GetInformation().Get(
+        vtkDataObject.DATA_TIME_STEP())
+    check_state(state, "step on H5PartReader")
+    assert abs(state.GetFieldData().GetArray("time").GetValue(0) - 0.2) < 1e-9, t0
+    taken = start.GetNumberOfStepsTaken()
+    assert taken == round((0.2 - t0) / 1e-3), (t0, taken)
 
 
 def check_observables(out):

@@ -5,6 +5,8 @@
 #include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -279,7 +281,12 @@ std::string ReadState(vtkPolyData* input, isph2::ParticleSet& s)
   check(ReadScalars(input, field::det_L, false, s.det_L));
   check(ReadScalars(input, field::lambda_min, false, s.lambda_min));
   check(ReadVectors(input, field::surface_normal, false, s.surface_normal));
-  s.time = FieldValue(input, field::time, 0.0);
+  // Readers that do not know the contract's field data (H5PartReader) still say the time.
+  vtkInformation* info = input->GetInformation();
+  const double dataTime = info && info->Has(vtkDataObject::DATA_TIME_STEP())
+    ? info->Get(vtkDataObject::DATA_TIME_STEP())
+    : 0.0;
+  s.time = FieldValue(input, field::time, dataTime);
   s.step = static_cast<std::int64_t>(FieldValue(input, field::step, 0.0));
   s.dt = FieldValue(input, field::dt, 0.0);
   return err;

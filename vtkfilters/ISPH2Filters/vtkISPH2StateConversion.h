@@ -38,7 +38,7 @@ void WriteCaseFieldData(const isph2::CaseDefinition& def, const std::string& tom
 /// Reads a state from a vtkPolyData that follows the contract. Required: points and the
 /// point arrays velocity, pressure, density, volume, mass and kind; free_surface, det_L,
 /// lambda_min and surface_normal are optional (zero when absent), and so are the field
-/// data time, step and dt. Returns "" on success, else a message naming the array.
+/// data time (else the data's DATA_TIME_STEP, else 0), step and dt. Returns "" on success, else a message naming the array.
 std::string ReadState(vtkPolyData* input, isph2::ParticleSet& state);
 
 /// The effective case TOML stored by WriteCaseFieldData, or "" when there is none.
