@@ -3,6 +3,7 @@
 // loader only has to prefix the file name.
 #include "cases/case_definition.hpp"
 #include "cases/case_loader.hpp"
+#include "solver/enum_names.hpp"
 
 #include "kernels/kernels.hpp"
 
@@ -240,39 +241,18 @@ void setDefaultDomain(CaseDefinition& d) {
 // ---- names ---------------------------------------------------------------------------------
 namespace {
 
-template <class E, std::size_t N>
-E parseName(std::string_view s, const std::array<std::pair<E, const char*>, N>& names,
-            const char* what) {
-  for (const auto& [value, text] : names)
-    if (s == text)
-      return value;
-  std::string accepted;
-  for (const auto& [value, text] : names)
-    accepted += (accepted.empty() ? "" : ", ") + std::string(text);
-  throw std::invalid_argument("unknown " + std::string(what) + " \"" + std::string(s) +
-                              "\" (accepted: " + accepted + ")");
-}
-
-template <class E, std::size_t N>
-std::string nameOf(E v, const std::array<std::pair<E, const char*>, N>& names) {
-  for (const auto& [value, text] : names)
-    if (value == v)
-      return text;
-  return "?";
-}
-
-constexpr std::array<std::pair<InitialVelocity, const char*>, 3> kVelocityNames{{
+constexpr EnumNames<InitialVelocity, 3> kVelocityNames{{
     {InitialVelocity::Rest, "rest"},
     {InitialVelocity::RigidRotation, "rigid_rotation"},
     {InitialVelocity::TaylorGreen, "taylor_green"},
 }};
-constexpr std::array<std::pair<InitialPressure, const char*>, 4> kPressureNames{{
+constexpr EnumNames<InitialPressure, 4> kPressureNames{{
     {InitialPressure::Zero, "zero"},
     {InitialPressure::Hydrostatic, "hydrostatic"},
     {InitialPressure::RotatingSquareSeries, "rotating_square_series"},
     {InitialPressure::TaylorGreen, "taylor_green"},
 }};
-constexpr std::array<std::pair<ObservableSet, const char*>, 5> kObservableNames{{
+constexpr EnumNames<ObservableSet, 5> kObservableNames{{
     {ObservableSet::None, "none"},
     {ObservableSet::Hydrostatic, "hydrostatic"},
     {ObservableSet::DamBreak, "dam_break"},
@@ -282,17 +262,17 @@ constexpr std::array<std::pair<ObservableSet, const char*>, 5> kObservableNames{
 
 } // namespace
 
-std::string name(InitialVelocity v) { return nameOf(v, kVelocityNames); }
-std::string name(InitialPressure v) { return nameOf(v, kPressureNames); }
-std::string name(ObservableSet v) { return nameOf(v, kObservableNames); }
+std::string name(InitialVelocity v) { return enumName(v, kVelocityNames); }
+std::string name(InitialPressure v) { return enumName(v, kPressureNames); }
+std::string name(ObservableSet v) { return enumName(v, kObservableNames); }
 InitialVelocity parseInitialVelocity(std::string_view s) {
-  return parseName(s, kVelocityNames, "initial velocity");
+  return parseEnumName(s, kVelocityNames, "initial velocity");
 }
 InitialPressure parseInitialPressure(std::string_view s) {
-  return parseName(s, kPressureNames, "initial pressure");
+  return parseEnumName(s, kPressureNames, "initial pressure");
 }
 ObservableSet parseObservableSet(std::string_view s) {
-  return parseName(s, kObservableNames, "observable set");
+  return parseEnumName(s, kObservableNames, "observable set");
 }
 
 } // namespace isph2

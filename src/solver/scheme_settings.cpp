@@ -1,6 +1,7 @@
 #include "solver/scheme_settings.hpp"
 
 #include "kernels/kernels.hpp"
+#include "solver/enum_names.hpp"
 
 #include <array>
 #include <cmath>
@@ -10,47 +11,23 @@
 namespace isph2 {
 namespace {
 
-/// One table per enum: the names used in files and on the command line.
-template <class E, std::size_t N>
-E parseName(std::string_view s, const std::array<std::pair<const char*, E>, N>& table,
-            const char* what) {
-  for (const auto& [n, v] : table)
-    if (s == n)
-      return v;
-  std::string expected;
-  for (const auto& [n, v] : table)
-    expected += (expected.empty() ? "" : ", ") + std::string(n);
-  throw std::invalid_argument(std::string(what) + " '" + std::string(s) + "' is unknown (expected " +
-                              expected + ")");
-}
-
-template <class E, std::size_t N>
-std::string nameOf(E e, const std::array<std::pair<const char*, E>, N>& table) {
-  for (const auto& [n, v] : table)
-    if (v == e)
-      return n;
-  return "unknown";
-}
-
-constexpr std::array<std::pair<const char*, PpeLaplacian>, 2> ppe_laplacians{
-    {{"sph2", PpeLaplacian::Sph2}, {"morris", PpeLaplacian::Morris}}};
-constexpr std::array<std::pair<const char*, DivergenceForm>, 3> divergences{
-    {{"standard", DivergenceForm::Standard},
-     {"corrected", DivergenceForm::Corrected},
-     {"near_surface", DivergenceForm::NearSurface}}};
-constexpr std::array<std::pair<const char*, PressureGradientForm>, 2> gradient_forms{
-    {{"difference", PressureGradientForm::Difference},
-     {"symmetric", PressureGradientForm::Symmetric}}};
-constexpr std::array<std::pair<const char*, GradientKernel>, 3> gradient_kernels{
-    {{"standard", GradientKernel::Standard},
-     {"corrected", GradientKernel::Corrected},
-     {"sph2", GradientKernel::Sph2}}};
-constexpr std::array<std::pair<const char*, LinearSolverKind>, 3> solvers{
-    {{"bicgstab_ilut", LinearSolverKind::BicgstabIlut},
-     {"bicgstab_diagonal", LinearSolverKind::BicgstabDiagonal},
-     {"umfpack", LinearSolverKind::Umfpack}}};
-constexpr std::array<std::pair<const char*, ViscousLaplacian>, 2> viscous_laplacians{
-    {{"sph2", ViscousLaplacian::Sph2}, {"morris", ViscousLaplacian::Morris}}};
+constexpr EnumNames<PpeLaplacian, 2> ppe_laplacians{
+    {{PpeLaplacian::Sph2, "sph2"}, {PpeLaplacian::Morris, "morris"}}};
+constexpr EnumNames<DivergenceForm, 3> divergences{{{DivergenceForm::Standard, "standard"},
+                                                    {DivergenceForm::Corrected, "corrected"},
+                                                    {DivergenceForm::NearSurface, "near_surface"}}};
+constexpr EnumNames<PressureGradientForm, 2> gradient_forms{
+    {{PressureGradientForm::Difference, "difference"},
+     {PressureGradientForm::Symmetric, "symmetric"}}};
+constexpr EnumNames<GradientKernel, 3> gradient_kernels{{{GradientKernel::Standard, "standard"},
+                                                         {GradientKernel::Corrected, "corrected"},
+                                                         {GradientKernel::Sph2, "sph2"}}};
+constexpr EnumNames<LinearSolverKind, 3> solvers{
+    {{LinearSolverKind::BicgstabIlut, "bicgstab_ilut"},
+     {LinearSolverKind::BicgstabDiagonal, "bicgstab_diagonal"},
+     {LinearSolverKind::Umfpack, "umfpack"}}};
+constexpr EnumNames<ViscousLaplacian, 2> viscous_laplacians{
+    {{ViscousLaplacian::Sph2, "sph2"}, {ViscousLaplacian::Morris, "morris"}}};
 
 [[noreturn]] void fail(const char* key, double value, const char* requirement) {
   throw std::invalid_argument(std::string(key) + " = " + std::to_string(value) + ": " +
@@ -60,29 +37,29 @@ constexpr std::array<std::pair<const char*, ViscousLaplacian>, 2> viscous_laplac
 } // namespace
 
 PpeLaplacian parsePpeLaplacian(std::string_view s) {
-  return parseName(s, ppe_laplacians, "PPE Laplacian");
+  return parseEnumName(s, ppe_laplacians, "PPE Laplacian");
 }
 DivergenceForm parseDivergenceForm(std::string_view s) {
-  return parseName(s, divergences, "divergence form");
+  return parseEnumName(s, divergences, "divergence form");
 }
 PressureGradientForm parsePressureGradientForm(std::string_view s) {
-  return parseName(s, gradient_forms, "pressure gradient form");
+  return parseEnumName(s, gradient_forms, "pressure gradient form");
 }
 GradientKernel parseGradientKernel(std::string_view s) {
-  return parseName(s, gradient_kernels, "gradient kernel");
+  return parseEnumName(s, gradient_kernels, "gradient kernel");
 }
 LinearSolverKind parseLinearSolverKind(std::string_view s) {
-  return parseName(s, solvers, "linear solver");
+  return parseEnumName(s, solvers, "linear solver");
 }
 ViscousLaplacian parseViscousLaplacian(std::string_view s) {
-  return parseName(s, viscous_laplacians, "viscous Laplacian");
+  return parseEnumName(s, viscous_laplacians, "viscous Laplacian");
 }
-std::string name(PpeLaplacian v) { return nameOf(v, ppe_laplacians); }
-std::string name(DivergenceForm v) { return nameOf(v, divergences); }
-std::string name(PressureGradientForm v) { return nameOf(v, gradient_forms); }
-std::string name(GradientKernel v) { return nameOf(v, gradient_kernels); }
-std::string name(LinearSolverKind v) { return nameOf(v, solvers); }
-std::string name(ViscousLaplacian v) { return nameOf(v, viscous_laplacians); }
+std::string name(PpeLaplacian v) { return enumName(v, ppe_laplacians); }
+std::string name(DivergenceForm v) { return enumName(v, divergences); }
+std::string name(PressureGradientForm v) { return enumName(v, gradient_forms); }
+std::string name(GradientKernel v) { return enumName(v, gradient_kernels); }
+std::string name(LinearSolverKind v) { return enumName(v, solvers); }
+std::string name(ViscousLaplacian v) { return enumName(v, viscous_laplacians); }
 
 void PpeSettings::validate() const {
   if (!(near_surface_det >= 0.0 && near_surface_det <= 1.5))
