@@ -18,7 +18,8 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir,
                                 os.pardir, "pvpython"))
-import compare  # noqa: E402
+import compare  # noqa: E402  (parse_args, prepare_runs)
+import compare_scene  # noqa: E402
 
 
 def main():
@@ -32,7 +33,7 @@ def main():
     args = compare.parse_args(["--isph2-dir", run_dir, "--conventional-dir", run_dir,
                                "--out", out] + argv[2:])
     start = time.time()
-    scene = compare.Scene(args, compare.prepare_runs(args))
+    scene = compare_scene.Scene(args, compare.prepare_runs(args))
     setup = time.time() - start
     t = scene.times[0]
     png = os.path.join(out, "frame.png")
