@@ -54,6 +54,14 @@ set_tests_properties("python: import isph2 (pvbatch)" PROPERTIES TIMEOUT 120)
 
 # The pvpython pipeline scripts on the hydrostatic tank at dx = 5 cm (156 particles), then a
 # check of what they wrote.
+# A numerical failure through the VTK layer says what the command line says.
+add_test(NAME "python: ISPH2Step failure message equals the command line's"
+         COMMAND "${_launch}/isph2-python" "${_here}/test_failure_message.py"
+                 "$<TARGET_FILE:isph2>" "${PROJECT_SOURCE_DIR}/cases/dam_break.toml"
+                 "${_out}/failure_cli")
+set_tests_properties("python: ISPH2Step failure message equals the command line's"
+                     PROPERTIES SKIP_RETURN_CODE 77)
+
 if(ISPH2_BUILD_PARAVIEW_PLUGIN)
   set(_pv "${PROJECT_SOURCE_DIR}/pvpython")
   set(_small hydrostatic --dx 0.05 --interval 0.05)

@@ -390,6 +390,13 @@ int vtkISPH2Step::RequestData(vtkInformation* vtkNotUsed(request),
 bool vtkISPH2Step::Prepare(vtkInformation* inInfo, vtkPolyData* input)
 {
   Internals& in = *this->Internal;
+  if (input->GetNumberOfPoints() == 0)
+  {
+    // Said first: an empty input usually means an upstream error, which also loses the case.
+    in.Key.clear();
+    vtkErrorMacro(<< "the input has no points (number of points = 0)");
+    return false;
+  }
   if (!in.Key.empty() && this->GetMTime() < in.SetupTime && input->GetMTime() < in.SetupTime)
   {
     return true; // nothing changed since the last check
