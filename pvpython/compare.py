@@ -67,9 +67,11 @@ def parse_args(argv):
                    "either run)")
     p.add_argument("--colormap", default="Turbo",
                    help="ParaView colour-map preset (default: %(default)s)")
-    p.add_argument("--style", choices=["gaussian", "points", "spheres"], default="gaussian",
+    p.add_argument("--style", choices=["auto", "gaussian", "points", "spheres"],
+                   default="auto",
                    help="particles as Point Gaussian splats shaded as spheres, flat "
-                   "points, or points rendered as spheres (default: %(default)s; "
+                   "points, or points rendered as spheres; auto: splats when a particle "
+                   "is at least 6 pixels wide, else flat points (default: %(default)s; "
                    "'spheres' renders incompletely under OSMesa: use it with "
                    "ISPH2_RENDER=xvfb)")
     p.add_argument("--arrange", choices=["auto", "side-by-side", "stacked"], default="auto",

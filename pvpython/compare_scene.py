@@ -61,30 +61,24 @@ class Panel(object):
         self.fluid = pvs.Threshold(Input=self.reader, Scalars=["POINTS", "kind"])
         set_threshold(self.fluid, -0.5, 0.5)
         self.fluid_display = pvs.Show(self.fluid, view)
-        style_points(self.fluid_display, args.style)
         self.walls_display = None
         if not args.no_walls:
             self.walls = pvs.Threshold(Input=self.reader, Scalars=["POINTS", "kind"])
             set_threshold(self.walls, 0.5, 1e9)
             self.walls_display = pvs.Show(self.walls, view)
-            style_points(self.walls_display, args.style)
             self.walls_display.ColorArrayName = ["POINTS", ""]
             self.walls_display.AmbientColor = self.walls_display.DiffuseColor = \
                 [0.70, 0.70, 0.70]
-            if args.style == "gaussian":
-                self.walls_display.ShaderPreset = "Plain circle"  # flat: background
         self.surface_display = None
         if args.free_surface:
             self.surface = pvs.Threshold(Input=self.fluid, Scalars=["POINTS", "free_surface"])
             set_threshold(self.surface, 0.5, 1e9)
             self.surface_display = pvs.Show(self.surface, view)
-            style_points(self.surface_display, args.style)
             self.surface_display.ColorArrayName = ["POINTS", ""]
             # White: the one colour the colour maps and the walls do not use.
             self.surface_display.AmbientColor = self.surface_display.DiffuseColor = \
                 [1.0, 1.0, 1.0]
-            if args.style == "gaussian":
-                self.surface_display.ShaderPreset = "Plain circle"
+        self.apply_style("gaussian" if args.style == "auto" else args.style)
 
         self.label = pvs.Text(Text=LABELS.get(scheme, scheme))
         label_display = pvs.Show(self.label, view)
@@ -97,6 +91,15 @@ class Panel(object):
         note_display.WindowLocation = "Lower Left Corner"
         note_display.Color = [0.75, 0.05, 0.05]
         note_display.FontSize = 20
+
+    def apply_style(self, style):
+        """Particles as splats, flat points or spheres; walls and surface marks flat."""
+        style_points(self.fluid_display, style)
+        for display in (self.walls_display, self.surface_display):
+            if display is not None:
+                style_points(display, style)
+                if style == "gaussian":
+                    display.ShaderPreset = "Plain circle"  # flat: background, marks
 
     def set_time(self, t):
         """Shows the state at frame time t; returns the time of the state shown."""
@@ -175,6 +178,8 @@ def colour_range(pvs, args, panels, times):
 # The visible frame as multiples of the domain's width and height: room on the right for
 # the colour bar and at the top for the labels.
 FRAME_MARGIN = (1.35, 1.25)
+# --style auto: Point Gaussian splats from this many pixels per particle spacing up.
+AUTO_SPLAT_PIXELS = 6.0
 
 
 def domain_bounds(panels):
@@ -232,6 +237,12 @@ class Scene(object):
         self.lut = self.colour_map()
         self.dx = particle_spacing(pvs, self.panels[0].reader, self.panels[0].times[0])
         self.frame_camera()
+        if args.style == "auto":
+            # Splats of a few pixels alias into a moire of gaps: below AUTO_SPLAT_PIXELS
+            # per dx, flat square points tile the fluid instead.
+            args.style = "gaussian" if self.point_size >= AUTO_SPLAT_PIXELS else "points"
+            for panel in self.panels:
+                panel.apply_style(args.style)
 
         self.clock = pvs.Text(Text="")
         clock_display = pvs.Show(self.clock, self.panels[0].view)
@@ -295,6 +306,8 @@ class Scene(object):
         cx = 0.5 * (b[0] + b[1]) + 0.5 * (fit_w - 1.0) * w * 0.5
         cy = 0.5 * (b[2] + b[3]) + 0.5 * (fit_h - 1.0) * h * 0.5
         point_size = max(1.0, 1.05 * self.dx * pixels_per_metre)
+        if self.args.style in ("points", "auto") and point_size < AUTO_SPLAT_PIXELS:
+            point_size = math.ceil(point_size)  # whole pixels: flat points tile
         for panel in self.panels:
             view = panel.view
             view.CameraPosition = [cx, cy, 10.0]
