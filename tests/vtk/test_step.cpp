@@ -212,3 +212,45 @@ TEST_CASE("step: a numerical failure is an error with the core's message and the
   CHECK(catcher->count == 2);
   CHECK(st->GetNumberOfStepsTaken() == 0);
 }
+
+namespace {
+/// Counts ProgressEvents and aborts the algorithm at the `abortAt`-th one (0: never).
+class ProgressCounter : public vtkCommand {
+public:
+  static ProgressCounter* New() { return new ProgressCounter; }
+  void Execute(vtkObject* caller, unsigned long, void* callData) override {
+    ++count;
+    last = *static_cast<double*>(callData);
+    if (abortAt > 0 && count == abortAt)
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+  }
+  int count = 0, abortAt = 0;
+  double last = 0.0;
+};
+} // namespace
+
+TEST_CASE("step: progress is reported per step, and an abort stops at the current step",
+          "[vtk][step]") {
+  auto s = hydrostaticSource(0.05);
+  auto st = stepOn(s);
+  auto progress = vtkSmartPointer<ProgressCounter>::New();
+  st->AddObserver(vtkCommand::ProgressEvent, progress);
+  outputAt(st.Get(), 0.05);
+  CHECK(progress->count >= 50);
+  CHECK(progress->last == Approx(1.0));
+
+  progress->count = 0;
+  progress->abortAt = 10;
+  auto warnings = vtkSmartPointer<ErrorCatcher>::New();
+  st->AddObserver(vtkCommand::WarningEvent, warnings);
+  st->UpdateTimeStep(0.1); // VTK empties the output of an aborted execution
+  CHECK_THAT(warnings->last, Catch::Contains("aborted at step"));
+  const vtkIdType stoppedAt = st->GetNumberOfStepsTaken();
+  CHECK(stoppedAt > 50);
+  CHECK(stoppedAt < 100);
+  progress->abortAt = 0;
+  st->SetAbortExecute(0);
+  auto resumed = outputAt(st.Get(), 0.1); // continues from where it stopped
+  CHECK(isph2test::fieldValue(resumed, "step") == 100);
+  CHECK(st->GetNumberOfStepsTaken() == 100);
+}
