@@ -254,3 +254,38 @@ TEST_CASE("step: progress is reported per step, and an abort stops at the curren
   CHECK(isph2test::fieldValue(resumed, "step") == 100);
   CHECK(st->GetNumberOfStepsTaken() == 100);
 }
+
+TEST_CASE("step: with the density-invariance term, going back restarts from the input",
+          "[vtk][step]") {
+  // The conventional preset's alpha > 0 makes the core compute a reference density from
+  // the state it starts from, so only the input restarts a run exactly.
+  auto s = hydrostaticSource(0.05);
+  s->SetSchemePreset(vtkISPH2Source::PRESET_CONVENTIONAL);
+  auto st = stepOn(s);
+  outputAt(st.Get(), 0.05);
+  outputAt(st.Get(), 0.1);
+  auto mid = outputAt(st.Get(), 0.075);
+  CHECK(st->GetNumberOfStepsTaken() == 100 + 75);
+  auto s2 = hydrostaticSource(0.05);
+  s2->SetSchemePreset(vtkISPH2Source::PRESET_CONVENTIONAL);
+  auto straight = stepOn(s2);
+  requireIdentical(mid, outputAt(straight.Get(), 0.075));
+}
+
+TEST_CASE("step: the cache holds at most MaxCachedStates, least recently used out",
+          "[vtk][step]") {
+  auto s = hydrostaticSource(0.05);
+  auto st = stepOn(s);
+  st->SetMaxCachedStates(2);
+  for (double t : {0.01, 0.02, 0.03})
+    outputAt(st.Get(), t);
+  CHECK(st->GetNumberOfCachedStates() == 2);
+  outputAt(st.Get(), 0.02); // cached: 0.02 and 0.03
+  CHECK(st->GetNumberOfCacheHits() == 1);
+  outputAt(st.Get(), 0.01); // evicted: restart
+  CHECK(st->GetNumberOfCacheHits() == 1);
+  CHECK(st->GetNumberOfRestarts() == 2);
+  st->SetMaxCachedStates(1);
+  outputAt(st.Get(), 0.01);
+  CHECK(st->GetNumberOfCachedStates() == 1);
+}
