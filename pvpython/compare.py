@@ -59,8 +59,12 @@ def parse_args(argv):
                    "build/bin/isph2, or isph2 on PATH)")
     p.add_argument("--size", type=int, nargs=2, default=[1280, 720], metavar=("W", "H"),
                    help="frame size in pixels, both panels (default: 1280 720)")
-    p.add_argument("--field", choices=["velocity", "pressure"], default="velocity",
-                   help="colour by velocity magnitude or pressure (default: %(default)s)")
+    p.add_argument("--field", choices=["velocity", "pressure", "pressure-image"],
+                   default="velocity",
+                   help="colour the particles by velocity magnitude or pressure, or show "
+                   "the pressure visualiser's field (pressure interpolated onto an "
+                   "image, masked outside the fluid, with isobars; ISPH2 plugin) "
+                   "(default: %(default)s)")
     p.add_argument("--range", type=float, nargs=2, metavar=("MIN", "MAX"),
                    help="colour range, the same for both panels (default: 0 to the "
                    "largest speed, or the pressure range, of the fluid in the frames of "

@@ -61,6 +61,22 @@ class Panel(object):
         self.fluid = pvs.Threshold(Input=self.reader, Scalars=["POINTS", "kind"])
         set_threshold(self.fluid, -0.5, 0.5)
         self.fluid_display = pvs.Show(self.fluid, view)
+        self.image = self.image_display = self.isobars_display = None
+        if args.field == "pressure-image":
+            # The pressure visualiser (ISPH2 plugin): particle pressure interpolated onto
+            # an image, masked outside the fluid, with isobars on its second port. Its
+            # bounds, resolution and smoothing length are set once dx is known.
+            self.image = pvs.ISPH2PressureVisualiser(
+                Input=self.reader,
+                SmoothingLength=1.3 * particle_spacing(pvs, self.reader, self.times[0]))
+            self.image_display = pvs.Show(pvs.OutputPort(self.image, 0), view)
+            self.image_display.SetRepresentationType("Slice")
+            self.isobars_display = pvs.Show(pvs.OutputPort(self.image, 1), view)
+            self.isobars_display.ColorArrayName = ["POINTS", ""]
+            self.isobars_display.AmbientColor = self.isobars_display.DiffuseColor = \
+                [0.1, 0.1, 0.1]
+            self.isobars_display.LineWidth = 1.5
+            self.fluid_display.Visibility = 0
         self.walls_display = None
         if not args.no_walls:
             self.walls = pvs.Threshold(Input=self.reader, Scalars=["POINTS", "kind"])
@@ -150,6 +166,11 @@ def particle_spacing(pvs, reader, t):
     return math.sqrt(max((bounds[1] - bounds[0]) * (bounds[3] - bounds[2]), 1e-12) / n)
 
 
+def array_name(args):
+    """The particle array coloured: velocity (magnitude) or pressure."""
+    return "velocity" if args.field == "velocity" else "pressure"
+
+
 def colour_range(pvs, args, panels, times):
     """The colour range: --range, else from 0 (velocity) or the smallest pressure to the
     largest value in the fluid of the states shown, over both runs."""
@@ -157,10 +178,11 @@ def colour_range(pvs, args, panels, times):
         return tuple(args.range)
     lo, hi = None, None
     component = -1 if args.field == "velocity" else 0  # -1: magnitude
+    name = array_name(args)
     for panel in panels:
         for t in sorted(set(state_time(panel.times, t) for t in times)):
             panel.fluid.UpdatePipeline(t)
-            array = panel.fluid.PointData[args.field]
+            array = panel.fluid.PointData[name]
             if array is None:
                 continue
             a, b = array.GetRange(component)
@@ -216,6 +238,9 @@ class Scene(object):
         import paraview.simple as pvs
         self.pvs = pvs
         self.args = args
+        if args.field == "pressure-image":
+            import isph2
+            isph2.load_plugin()  # the ISPH2PressureVisualiser proxy
         self.panels = [Panel(pvs, s, runs[s][0], args, runs[s][1]) for s in SCHEMES]
         self.bounds = domain_bounds(self.panels)
         self.arrangement = choose_arrangement(args, self.bounds)
@@ -256,13 +281,15 @@ class Scene(object):
 
     def colour_map(self):
         pvs, args = self.pvs, self.args
-        name = args.field
+        name = array_name(args)
         # ColorBy first: it rescales the map to the data, which the fixed range replaces.
         for panel in self.panels:
             if args.field == "velocity":
                 pvs.ColorBy(panel.fluid_display, ("POINTS", "velocity", "Magnitude"))
             else:
                 pvs.ColorBy(panel.fluid_display, ("POINTS", "pressure"))
+            if panel.image_display is not None:
+                pvs.ColorBy(panel.image_display, ("POINTS", "pressure"))
         lut = pvs.GetColorTransferFunction(name)
         if not lut.ApplyPreset(args.colormap, True):
             print("compare: colour map %r not found; using Viridis" % args.colormap)
@@ -273,8 +300,11 @@ class Scene(object):
         lut.RescaleTransferFunction(self.range[0], self.range[1])
         pwf = pvs.GetOpacityTransferFunction(name)
         pwf.RescaleTransferFunction(self.range[0], self.range[1])
+        lut.NanColor = [1.0, 1.0, 1.0]  # the visualiser's mask: no fluid
         for panel in self.panels:
             panel.fluid_display.LookupTable = lut
+            if panel.image_display is not None:
+                panel.image_display.LookupTable = lut
         bar = pvs.GetScalarBar(lut, self.panels[1].view)
         bar.Title = "speed [m/s]" if args.field == "velocity" else "pressure [Pa]"
         bar.ComponentTitle = ""
@@ -290,7 +320,8 @@ class Scene(object):
         bar.AutomaticLabelFormat = 1
         bar.Visibility = 1
         for panel in self.panels:  # the bar only in the right panel
-            panel.fluid_display.SetScalarBarVisibility(panel.view, panel is self.panels[1])
+            display = panel.image_display or panel.fluid_display
+            display.SetScalarBarVisibility(panel.view, panel is self.panels[1])
         return lut
 
     def frame_camera(self):
@@ -326,6 +357,16 @@ class Scene(object):
                 panel.surface_display.Position = [0.0, 0.0, 1e-3 * scale]
                 panel.surface_display.PointSize = max(1.0, 0.4 * point_size)
                 panel.surface_display.GaussianRadius = 0.25 * self.dx
+            if panel.image is not None:
+                panel.image.Bounds = [b[0], b[1], b[2], b[3]]
+                # About two pixels a cell, at most 800 cells a side.
+                panel.image.Resolution = [
+                    max(20, min(800, int(w * pixels_per_metre / 2))),
+                    max(20, min(800, int(h * pixels_per_metre / 2)))]
+                panel.image.SmoothingLength = 1.3 * self.dx
+                # Image behind the walls, isobars in front of it.
+                panel.image_display.Position = [0.0, 0.0, -1e-3 * scale]
+                panel.isobars_display.Position = [0.0, 0.0, 1e-3 * scale]
         self.point_size = point_size
         self.pixels_per_metre = pixels_per_metre
 

@@ -89,3 +89,23 @@ set_tests_properties("render: compare.py renders a run that ended early and says
   PROPERTIES FIXTURES_REQUIRED "render_osmesa;render_short" TIMEOUT 300
              ENVIRONMENT_MODIFICATION "${_no_display}"
              PASS_REGULAR_EXPRESSION "isph2 ended at t = 0.1000 s; its panel keeps that state.*frame 3/3")
+
+# The pressure visualiser's field (ISPH2 plugin) instead of the particles.
+if(ISPH2_BUILD_PARAVIEW_PLUGIN)
+  add_test(NAME "render: compare.py --field pressure-image (visualiser, OSMesa)"
+           COMMAND "${_launch}/isph2-pvbatch" "${_compare}"
+                   --isph2-dir "${_out}/osmesa/isph2"
+                   --conventional-dir "${_out}/osmesa/conventional"
+                   --out "${_out}/pressure" --no-video --field pressure-image
+                   --size 640 360)
+  set_tests_properties("render: compare.py --field pressure-image (visualiser, OSMesa)"
+    PROPERTIES FIXTURES_REQUIRED render_osmesa FIXTURES_SETUP render_pressure TIMEOUT 300
+               ENVIRONMENT_MODIFICATION "${_no_display};ISPH2_RENDER=unset:"
+               FAIL_REGULAR_EXPRESSION "ERR\\|")
+  add_test(NAME "render: pressure-image frame: size, not blank, both panels, colour range"
+           COMMAND "${_launch}/isph2-python" "${_here}/check_frame.py"
+                   "${_out}/pressure/frames/frame_0002.png" "${_out}/pressure/compare.json"
+                   --size 640 360 --render osmesa)
+  set_tests_properties("render: pressure-image frame: size, not blank, both panels, colour range"
+    PROPERTIES FIXTURES_REQUIRED render_pressure)
+endif()

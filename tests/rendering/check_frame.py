@@ -2,7 +2,7 @@
 colour range as asked, the renderer used; optionally that it matches a reference frame
 (the same scene under another renderer) within a tolerance.
 
-    check_frame.py FRAME.png COMPARE.json --size W H --range MIN MAX [--render osmesa]
+    check_frame.py FRAME.png COMPARE.json --size W H [--range MIN MAX] [--render osmesa]
                    [--reference OTHER.png] [--video]
 """
 import argparse
@@ -44,7 +44,8 @@ def main():
     p.add_argument("frame")
     p.add_argument("meta")
     p.add_argument("--size", type=int, nargs=2, required=True)
-    p.add_argument("--range", type=float, nargs=2, required=True)
+    p.add_argument("--range", type=float, nargs=2,
+                   help="the range compare.py was given (default: any, as recorded)")
     p.add_argument("--render")
     p.add_argument("--reference")
     p.add_argument("--video", action="store_true")
@@ -74,8 +75,10 @@ def main():
     assert min(counts) > 50, "a panel has no coloured particles: %s" % counts
 
     # The colour range as set: recorded, and both ends of the map drawn (the colour bar).
-    assert abs(meta["range"][0] - args.range[0]) < 1e-12 and \
-        abs(meta["range"][1] - args.range[1]) < 1e-12, meta["range"]
+    if args.range:
+        assert abs(meta["range"][0] - args.range[0]) < 1e-12 and \
+            abs(meta["range"][1] - args.range[1]) < 1e-12, meta["range"]
+    print("colour range %s" % meta["range"])
     for end in meta["range_colours"]:
         target = [255.0 * c for c in end]
         best = min(max(abs(p[c] - target[c]) for c in range(3)) for p in pixels)
