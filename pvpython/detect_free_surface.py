@@ -98,9 +98,12 @@ def render(detector, args, png, counts):
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     display = pvs.Show(detector, view)
-    display.SetRepresentationType("Points")
-    display.RenderPointsAsSpheres = 1
-    display.PointSize = max(2.0, 0.8 * args.resolution[1] / math.sqrt(max(counts[0], 1)))
+    # Point Gaussian splats shaded as spheres: ParaView's points-as-spheres lose fragments
+    # under the OSMesa window (llvmpipe), splats render the same under OSMesa and Xvfb.
+    display.SetRepresentationType("Point Gaussian")
+    display.ShaderPreset = "Sphere"
+    display.ScaleByArray = 0
+    display.GaussianRadius = 0.5 * args.dx
     pvs.ColorBy(display, ("POINTS", "free_surface"))
     lut = pvs.GetColorTransferFunction("free_surface")
     lut.InterpretValuesAsCategories = 1

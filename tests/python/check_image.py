@@ -43,7 +43,26 @@ def main():
     print("%s: %dx%d, variance %.1f, %d distinct values" % (png, dims[0], dims[1], variance,
                                                            distinct))
     assert variance > 10.0 and distinct > 3, "the PNG looks blank"
+    check_particles_drawn(scalars, dims, comps)
     return 0
+
+
+def check_particles_drawn(scalars, dims, comps):
+    """The particles themselves must be visible: a title and a legend alone pass the variance
+    test. Counts interior-blue and surface-red pixels left of the legend (right 15 %)."""
+    blue = red = total = 0
+    for y in range(0, dims[1], 3):
+        for x in range(0, int(0.85 * dims[0]), 3):
+            i = y * dims[0] + x
+            r, g, b = (scalars.GetComponent(i, c) for c in range(3))
+            total += 1
+            blue += b > r + 60 and b > 120
+            red += r > b + 60 and r > 120
+    print("particle pixels: %.1f %% blue (interior), %.1f %% red (surface)"
+          % (100.0 * blue / total, 100.0 * red / total))
+    assert comps >= 3, "not an RGB image"
+    assert blue > 0.05 * total, "interior particles not drawn"
+    assert red > 0.005 * total, "surface particles not drawn"
 
 
 if __name__ == "__main__":
