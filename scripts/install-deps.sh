@@ -23,6 +23,7 @@
 #   libopenmpi-dev         MPI's C bindings: ParaView's VTK::mpi target links MPI::MPI_C,
 #                          so its config fails to generate without them, even for our
 #                          serial code (libhdf5-openmpi-dev also pulls it in).
+#   python3-matplotlib     pvpython/plot_observables.py (observables against reference data).
 #   xvfb, xauth            ParaView's VTK here renders through X only; pvbatch aborts with
 #                          no DISPLAY, so the launchers run it under `xvfb-run` (which needs
 #                          xauth).
@@ -57,6 +58,7 @@ PACKAGES="
   paraview-dev python3-paraview python3-dev libopenmpi-dev
   xvfb xauth libgl1-mesa-dri
   libosmesa6-dev libglew-dev ffmpeg
+  python3-matplotlib
 "
 
 missing=""

@@ -110,3 +110,10 @@ if(ISPH2_BUILD_PARAVIEW_PLUGIN)
                          PROPERTIES PASS_REGULAR_EXPRESSION "--dx")
   endforeach()
 endif()
+
+# Observables plots (Debian's matplotlib, no ParaView): on two short hydrostatic runs.
+add_test(NAME "python: plot_observables.py --help"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/pvpython/plot_observables.py --help)
+add_test(NAME "python: plot_observables.py plots two runs"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_plot_observables.py
+                 $<TARGET_FILE:isph2> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plots)
