@@ -73,7 +73,7 @@ struct Simulation::Impl {
   PpeSystem ppe;
   std::vector<Vec2> start_position;
 
-  Impl(const CaseDefinition& d, ParticleSet initial)
+  Impl(const CaseDefinition& d, ParticleSet initial, std::optional<double> reference)
       : def(d), state(std::move(initial)),
         kernel(makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx)),
         w_dx(std::visit([&](const auto& k) { return k.w(d.dx); }, kernel)),
@@ -86,7 +86,7 @@ struct Simulation::Impl {
                              : d.scheme.ppe.near_surface_det) {
     def.validate();
     state.checkConsistent();
-    rho_ref = referenceDensity();
+    rho_ref = reference ? *reference : referenceDensity();
   }
 
   // --- the phases of one step -------------------------------------------------------------
@@ -338,7 +338,10 @@ struct Simulation::Impl {
 };
 
 Simulation::Simulation(const CaseDefinition& definition, ParticleSet initial)
-    : impl_(std::make_unique<Impl>(definition, std::move(initial))) {}
+    : impl_(std::make_unique<Impl>(definition, std::move(initial), std::nullopt)) {}
+Simulation::Simulation(const CaseDefinition& definition, ParticleSet state,
+                       double reference_density)
+    : impl_(std::make_unique<Impl>(definition, std::move(state), reference_density)) {}
 Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
@@ -347,5 +350,6 @@ const StepDiagnostics& Simulation::step() { return impl_->step(); }
 const ParticleSet& Simulation::state() const { return impl_->state; }
 const StepDiagnostics& Simulation::diagnostics() const { return impl_->diag; }
 const CaseDefinition& Simulation::definition() const { return impl_->def; }
+double Simulation::referenceDensity() const { return impl_->rho_ref; }
 
 } // namespace isph2

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,6 +59,10 @@ public:
   /// Builds the stepper once from the case's settings (throws std::invalid_argument for
   /// inconsistent settings) and takes the initial particles.
   Simulation(const CaseDefinition& definition, ParticleSet initial);
+  /// Continues a run from a later state of it: `reference_density` is the value
+  /// referenceDensity() had in the run's first Simulation (the density-invariance term's
+  /// reference is measured on the initial particles, not on the state given here).
+  Simulation(const CaseDefinition& definition, ParticleSet state, double reference_density);
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -68,6 +73,8 @@ public:
   const ParticleSet& state() const;
   const StepDiagnostics& diagnostics() const;
   const CaseDefinition& definition() const;
+  /// Reference density of the density-invariance term (rho0 when alpha = 0).
+  double referenceDensity() const;
 
 private:
   struct Impl;

@@ -255,17 +255,18 @@ TEST_CASE("step: progress is reported per step, and an abort stops at the curren
   CHECK(st->GetNumberOfStepsTaken() == 100);
 }
 
-TEST_CASE("step: with the density-invariance term, going back restarts from the input",
+TEST_CASE("step: with the density-invariance term, going back restarts exactly from the "
+          "cache",
           "[vtk][step]") {
-  // The conventional preset's alpha > 0 makes the core compute a reference density from
-  // the state it starts from, so only the input restarts a run exactly.
+  // The conventional preset's alpha > 0: the restarted core takes the first run's reference
+  // density, so the latest cached state before t (0.05) continues the run bit for bit.
   auto s = hydrostaticSource(0.05);
   s->SetSchemePreset(vtkISPH2Source::PRESET_CONVENTIONAL);
   auto st = stepOn(s);
   outputAt(st.Get(), 0.05);
   outputAt(st.Get(), 0.1);
   auto mid = outputAt(st.Get(), 0.075);
-  CHECK(st->GetNumberOfStepsTaken() == 100 + 75);
+  CHECK(st->GetNumberOfStepsTaken() == 100 + 25);
   auto s2 = hydrostaticSource(0.05);
   s2->SetSchemePreset(vtkISPH2Source::PRESET_CONVENTIONAL);
   auto straight = stepOn(s2);

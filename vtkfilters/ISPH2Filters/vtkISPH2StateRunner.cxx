@@ -12,6 +12,7 @@ void StateRunner::Reset(const isph2::CaseDefinition& definition, isph2::Particle
   this->Def = definition;
   this->Input = std::move(input);
   this->Sim.reset();
+  this->ReferenceDensity.reset();
   this->Cache.clear();
   this->Recency.clear();
   this->FailedStep = -1;
@@ -19,10 +20,9 @@ void StateRunner::Reset(const isph2::CaseDefinition& definition, isph2::Particle
   this->Ready = true;
 }
 
-bool StateRunner::RestartIsExact(const isph2::CaseDefinition& def, const isph2::ParticleSet& s)
+bool StateRunner::RestartIsExact(const isph2::CaseDefinition&, const isph2::ParticleSet& s)
 {
-  return def.scheme.ppe.alpha <= 0.0 &&
-    std::find(s.kind.begin(), s.kind.end(), isph2::Kind::Piston) == s.kind.end();
+  return std::find(s.kind.begin(), s.kind.end(), isph2::Kind::Piston) == s.kind.end();
 }
 
 bool StateRunner::Matches(const isph2::ParticleSet& s, double t) const
@@ -91,7 +91,15 @@ void StateRunner::Restart(double t)
     }
   }
   this->Sim.reset(); // free the old solver before building the new one
-  this->Sim = std::make_unique<isph2::Simulation>(this->Def, *start);
+  if (start == &this->Input || !this->ReferenceDensity)
+  {
+    this->Sim = std::make_unique<isph2::Simulation>(this->Def, *start);
+    this->ReferenceDensity = this->Sim->referenceDensity();
+  }
+  else
+  {
+    this->Sim = std::make_unique<isph2::Simulation>(this->Def, *start, *this->ReferenceDensity);
+  }
 }
 
 AdvanceResult StateRunner::AdvanceTo(double t, const std::function<bool(double)>& progress)

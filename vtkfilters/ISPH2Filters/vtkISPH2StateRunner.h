@@ -14,6 +14,7 @@
 #include <list>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace isph2vtk
@@ -49,9 +50,9 @@ public:
   std::size_t CacheBytes() const;
   const isph2::CaseDefinition& Definition() const { return this->Def; }
 
-  /// Whether Simulation(def, state) continues a run exactly from a state other than the
-  /// initial one: the core recomputes its reference density (used only with alpha > 0)
-  /// and the piston's mirrors from the state it is given.
+  /// Whether a Simulation built from a later state continues the run exactly: it does, with
+  /// the first run's reference density, unless pistons move (their dummies' mirrors are
+  /// found from the state given).
   static bool RestartIsExact(const isph2::CaseDefinition& def, const isph2::ParticleSet& s);
 
 private:
@@ -64,6 +65,7 @@ private:
   isph2::CaseDefinition Def;
   isph2::ParticleSet Input;
   std::unique_ptr<isph2::Simulation> Sim;
+  std::optional<double> ReferenceDensity; ///< of the run from Input, for exact restarts
   int CacheLimit = 16;
   std::map<std::int64_t, isph2::ParticleSet> Cache; ///< by step
   std::list<std::int64_t> Recency;                 ///< most recently used first
