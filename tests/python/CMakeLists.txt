@@ -27,6 +27,9 @@ if(ISPH2_BUILD_PARAVIEW_PLUGIN)
              COMMAND "${ISPH2_XVFB_RUN}" -a env -u PV_PLUGIN_PATH
                      "PYTHONPATH=${ISPH2_PYTHON_DIR}" "${ISPH2_PVBATCH}"
                      "${_here}/test_plugin.py")
+    # Two `xvfb-run -a` started at once can pick the same display number.
+    set_tests_properties("python: LoadPlugin without preloading (pvbatch)"
+                         PROPERTIES RESOURCE_LOCK xvfb)
   endif()
   add_test(NAME "python: detector SaveData inline-binary vtp reads back"
            COMMAND "${_launch}/isph2-pvbatch" "${_here}/test_save_data.py" "${_out}")

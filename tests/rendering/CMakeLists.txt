@@ -64,6 +64,7 @@ if(ISPH2_XVFB_RUN_FOR_RENDER)
                    --out "${_out}/xvfb" --no-video ${_small})
   set_tests_properties("render: compare.py reads existing runs under the Xvfb fallback"
     PROPERTIES FIXTURES_REQUIRED render_osmesa FIXTURES_SETUP render_xvfb TIMEOUT 300
+               RESOURCE_LOCK xvfb # two `xvfb-run -a` at once can pick the same display
                ENVIRONMENT_MODIFICATION "${_no_display};ISPH2_RENDER=set:xvfb")
   add_test(NAME "render: Xvfb frame equals the OSMesa frame within tolerance"
            COMMAND "${_launch}/isph2-python" "${_here}/check_frame.py"
