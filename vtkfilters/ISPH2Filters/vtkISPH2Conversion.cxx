@@ -84,15 +84,10 @@ std::string ReadScalarArray(vtkDataArray* array, vtkIdType count, std::vector<do
   return {};
 }
 
-std::string ReadPointCloud(vtkISPH2PointCloudAlgorithm* self, vtkPolyData* input,
-  PointCloud& cloud)
+std::string ReadPositions(vtkPolyData* input, std::vector<isph2::Vec2>& out)
 {
-  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
-  if (n == 0)
-  {
-    return "the input has no points (number of points = 0)";
-  }
-  cloud.positions.resize(static_cast<std::size_t>(n));
+  const vtkIdType n = input->GetNumberOfPoints();
+  out.resize(static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
     double p[3];
@@ -103,7 +98,23 @@ std::string ReadPointCloud(vtkISPH2PointCloudAlgorithm* self, vtkPolyData* input
       msg << "point " << i << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ")";
       return msg.str();
     }
-    cloud.positions[static_cast<std::size_t>(i)] = isph2::Vec2(p[0], p[1]);
+    out[static_cast<std::size_t>(i)] = isph2::Vec2(p[0], p[1]);
+  }
+  return {};
+}
+
+std::string ReadPointCloud(vtkISPH2PointCloudAlgorithm* self, vtkPolyData* input,
+  PointCloud& cloud)
+{
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    return "the input has no points (number of points = 0)";
+  }
+  std::string positions = ReadPositions(input, cloud.positions);
+  if (!positions.empty())
+  {
+    return positions;
   }
   cloud.volume.clear();
   if (vtkDataArray* v = input->GetPointData()->GetArray(isph2::field::volume))

@@ -38,6 +38,9 @@ const char* KernelName(int index);
 std::string ReadPointCloud(vtkISPH2PointCloudAlgorithm* self, vtkPolyData* input,
   PointCloud& cloud);
 
+/// The (x, y) of every point; a message naming the first point with a non-finite coordinate.
+std::string ReadPositions(vtkPolyData* input, std::vector<isph2::Vec2>& out);
+
 /// Copies a one-component array to doubles; a message if it is not usable.
 std::string ReadScalarArray(vtkDataArray* array, vtkIdType count, std::vector<double>& out);
 

@@ -1,5 +1,7 @@
 #include "vtkISPH2StateConversion.h"
 
+#include "vtkISPH2Conversion.h"
+
 #include "particles/fields.hpp"
 
 #include "vtkAbstractArray.h"
@@ -171,24 +173,6 @@ double FieldValue(vtkPolyData* input, const char* name, double fallback)
   return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : fallback;
 }
 
-std::string ReadPositions(vtkPolyData* input, std::vector<isph2::Vec2>& out)
-{
-  const vtkIdType n = input->GetNumberOfPoints();
-  out.resize(static_cast<std::size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
-    {
-      std::ostringstream msg;
-      msg << "point " << i << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ")";
-      return msg.str();
-    }
-    out[static_cast<std::size_t>(i)] = isph2::Vec2(p[0], p[1]);
-  }
-  return {};
-}
 } // namespace
 
 void WriteState(const isph2::ParticleSet& state, vtkPolyData* output)
@@ -264,7 +248,7 @@ std::string ReadState(vtkPolyData* input, isph2::ParticleSet& s)
   {
     return "the input has no points (number of points = 0)";
   }
-  std::string err = ReadPositions(input, s.position);
+  std::string err = isph2vtk::ReadPositions(input, s.position);
   const auto check = [&err](std::string e) {
     if (err.empty())
     {
