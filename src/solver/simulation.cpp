@@ -206,6 +206,7 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < next.size(); ++i)
       if (next.kind[i] == Kind::Fluid)
         next.velocity[i] -= dt / next.density[i] * grad[i];
+    stopAtWalls();
     std::vector<Vec2> xsph;
     if (def.scheme.xsph.epsilon > 0.0)
       xsph = xsphCorrection(geometry, def.scheme.xsph.epsilon, next.velocity, next.mass,
@@ -215,6 +216,30 @@ struct Simulation::Impl {
         continue;
       const Vec2 advection = xsph.empty() ? next.velocity[i] : Vec2(next.velocity[i] + xsph[i]);
       next.position[i] = def.periodic.wrap(start_position[i] + dt * advection);
+    }
+  }
+
+  /// A fluid particle within half a spacing of the wall layer (along the wall's normal) does
+  /// not move further towards it: the normal component of its velocity into the wall is
+  /// removed. The PPE keeps the fluid off the walls; this catches the thin surface layers
+  /// (no PPE rows) that it leaves too weakly held.
+  void stopAtWalls() {
+    if (!def.tank)
+      return;
+    const auto& nl = geometry.neighbours;
+    for (std::size_t i = 0; i < next.size(); ++i) {
+      if (next.kind[i] != Kind::Fluid)
+        continue;
+      for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+        const std::uint32_t j = nl.indices[k];
+        if (next.kind[j] != Kind::Wall)
+          continue;
+        const Vec2& n = wall_normal[j];
+        const double gap = -geometry.r_ij[k].dot(n); // distance from the wall particle inwards
+        const double tangential = (geometry.r_ij[k] + gap * n).norm();
+        if (gap < 0.5 * def.dx && tangential < 0.5 * def.dx && next.velocity[i].dot(n) > 0.0)
+          next.velocity[i] -= next.velocity[i].dot(n) * n;
+      }
     }
   }
 
