@@ -62,8 +62,6 @@ add_test(NAME "python: ISPH2Step failure message equals the command line's"
          COMMAND "${_launch}/isph2-python" "${_here}/test_failure_message.py"
                  "$<TARGET_FILE:isph2>" "${PROJECT_SOURCE_DIR}/cases/dam_break.toml"
                  "${_out}/failure_cli")
-set_tests_properties("python: ISPH2Step failure message equals the command line's"
-                     PROPERTIES SKIP_RETURN_CODE 77)
 
 if(ISPH2_BUILD_PARAVIEW_PLUGIN)
   set(_pv "${PROJECT_SOURCE_DIR}/pvpython")

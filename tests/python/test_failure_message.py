@@ -1,7 +1,7 @@
 """A numerical failure through ISPH2Step is the command line's failure: the same message
-and the same last good state. Runs `isph2 run` and the VTK classes on the same case (the
-dam break at dx = 2 cm, which currently fails mid-run); when the command line does not
-fail, there is nothing to compare and the test is skipped (exit code 77).
+and the same last good state. Runs `isph2 run` and the VTK classes on the same case: the
+dam break at dx = 2 cm with a CFL coefficient of 0.04, so that the run fails mid-run, when
+the surge front passes 2 m/s (about t = 0.1 s), through the CFL check.
 
     test_failure_message.py ISPH2_EXECUTABLE CASE_FILE OUT_DIR
 """
@@ -13,7 +13,7 @@ import isph2
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
-SETS = ["resolution.dx=0.02"]
+SETS = ["resolution.dx=0.02", "time.cfl=0.04"]
 UNTIL = 0.5
 
 
@@ -51,10 +51,7 @@ def vtk_failure(case):
 def main():
     exe, case, out = sys.argv[1:4]
     code, message = cli_failure(exe, case, out)
-    if code == 0:
-        print("the command line did not fail: nothing to compare")
-        return 77
-    assert code == 3 and message, (code, message)
+    assert code == 3 and message, ("the command line run was meant to fail", code, message)
     errors, last_good = vtk_failure(case)
     assert len(errors) == 1, errors
     assert message in errors[0], (message, errors[0])
