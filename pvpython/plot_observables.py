@@ -50,6 +50,14 @@ def parse_args(argv):
     return args, runs
 
 
+def save(fig, out, name):
+    path = os.path.join(out, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def plot_dam_break(runs, reference, out):
     fig, (front, column) = plt.subplots(1, 2, figsize=(11, 4.2))
     if os.path.isfile(reference):
@@ -65,11 +73,7 @@ def plot_dam_break(runs, reference, out):
     for ax in (front, column):
         ax.grid(alpha=0.3)
         ax.legend()
-    path = os.path.join(out, "dam_break_front.png")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save(fig, out, "dam_break_front.png")
 
 
 def plot_energy(runs, out):
@@ -81,11 +85,7 @@ def plot_energy(runs, out):
     ax.set(xlabel="t [s]", ylabel="energy per unit depth [J/m]", title="energy")
     ax.grid(alpha=0.3)
     ax.legend()
-    path = os.path.join(out, "energy.png")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save(fig, out, "energy.png")
 
 
 def main(argv):

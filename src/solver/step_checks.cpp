@@ -66,8 +66,8 @@ void checkPlace(const CaseDefinition& def, const ParticleSet& p, const StepDiagn
   }
 }
 
-void checkDt(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d) {
-  const Energies e = energies(p, std::nullopt);
+void checkDt(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d,
+             const Energies& e) {
   const DtLimits l = dtLimits(def, e.max_speed);
   const double dt = def.time.dt;
   auto describe = [dt](const char* what, double limit) {
@@ -86,11 +86,12 @@ void checkDt(const CaseDefinition& def, const ParticleSet& p, const StepDiagnost
 
 } // namespace
 
-void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d) {
+void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d,
+               const Energies& e) {
   // A broken time-step limit is the cause of what follows from it (a particle flung through
   // a wall), so it is reported first.
   checkFinite(p, d);
-  checkDt(def, p, d);
+  checkDt(def, p, d, e);
   checkPlace(def, p, d);
 }
 

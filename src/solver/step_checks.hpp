@@ -21,7 +21,9 @@ Energies energies(const ParticleSet& p, const std::optional<Vec2>& gravity);
 /// Throws NumericalFailure for: a non-finite field ("NaN"), a fluid particle outside the
 /// domain ("left domain") or behind a tank wall ("through wall"), dt above the CFL, viscous
 /// or gravity limit ("CFL", "viscous", "gravity"). `d` gives step, time and max speed.
-void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d);
+/// `e` is energies(p, ...) of the same state (its max speed and fastest particle).
+void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d,
+               const Energies& e);
 
 /// The time-step limits of a case for a given maximum speed: cfl h / v, viscous h^2 / nu,
 /// gravity sqrt(h / |g|) (infinite where the physics is absent).
