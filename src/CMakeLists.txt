@@ -23,6 +23,7 @@ add_library(isph2_core STATIC
   pressure/ppe.cpp
   physics/momentum.cpp
   physics/shifting.cpp
+  physics/wall_guard.cpp
   cases/case_definition.cpp
   cases/case_loader.cpp
 )

@@ -42,7 +42,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"time", {"dt", "end", "cfl", "viscous", "gravity"}},
       {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha",
                   "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
-                  "min_L_condition", "min_M_rcond", "eta2_factor", "surface", "shifting"}},
+                  "min_L_condition", "min_M_rcond", "min_stencil_dominance", "eta2_factor", "surface", "shifting"}},
       {"scheme.surface",
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
       {"scheme.shifting", {"enabled", "coefficient", "max_fraction"}},
@@ -359,6 +359,7 @@ void readScheme(const Reader& r, const table& root, CaseDefinition& d) {
   r.read(*s, "scheme", "xsph", c.xsph.epsilon);
   r.read(*s, "scheme", "min_L_condition", c.geometry.min_L_condition);
   r.read(*s, "scheme", "min_M_rcond", c.sph2.min_M_rcond);
+  r.read(*s, "scheme", "min_stencil_dominance", c.sph2.min_stencil_dominance);
   r.read(*s, "scheme", "eta2_factor", c.sph2.eta2_factor);
   if (const table* t = r.subtable(*s, "scheme", "surface")) {
     r.readEnum(*t, "scheme.surface", "method", c.surface.method, parseSurfaceMethod);

@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,9 @@ void Sph2Settings::validate() const {
   if (!(min_M_rcond >= 0.0 && min_M_rcond < 1.0))
     throw std::invalid_argument("sph2: min_M_rcond = " + std::to_string(min_M_rcond) +
                                 " must be in [0, 1)");
+  if (!(min_stencil_dominance >= 0.0 && min_stencil_dominance < 1.0))
+    throw std::invalid_argument("sph2: min_stencil_dominance = " +
+                                std::to_string(min_stencil_dominance) + " must be in [0, 1)");
   if (!(eta2_factor > 0.0))
     throw std::invalid_argument("sph2: eta2_factor = " + std::to_string(eta2_factor) +
                                 " must be positive");
@@ -127,12 +131,16 @@ PpeStencil ppeStencilSph2(const Geometry& g, const Sph2Geometry& s) {
   const double eta2 = s.settings.eta2_factor * g.h * g.h;
   PpeStencil st;
   st.c.resize(nl.pairCount());
-  st.fallback_count = s.fallback_count;
-#pragma omp parallel for schedule(static)
+  st.weak_row.assign(n, 0);
+  std::size_t weak = 0;
+#pragma omp parallel for schedule(static) reduction(+ : weak)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-    if (s.fallback[i]) {
+    const auto morrisRow = [&] {
       for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
         st.c[k] = morrisWeight(g, k, eta2);
+    };
+    if (s.fallback[i]) {
+      morrisRow();
       continue;
     }
     // a_i^T = (1,1,0) M_i^-1; beta_ij = 2 V_j F_ij a_i.q_ij; g_i = sum_j beta_ij r_ij;
@@ -145,9 +153,20 @@ PpeStencil ppeStencilSph2(const Geometry& g, const Sph2Geometry& s) {
       st.c[k] = beta;
       gi += beta * g.r_ij[k];
     }
-    for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
+    double diagonal = 0.0, magnitude = 0.0;
+    for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
       st.c[k] -= g.volume[nl.indices[k]] * gi.dot(g.grad_w_corrected[k]);
+      diagonal += st.c[k];
+      magnitude += std::abs(st.c[k]);
+    }
+    if (s.settings.min_stencil_dominance > 0.0 &&
+        diagonal < s.settings.min_stencil_dominance * magnitude) {
+      morrisRow();
+      st.weak_row[i] = 1;
+      ++weak;
+    }
   }
+  st.fallback_count = s.fallback_count + weak;
   return st;
 }
 
@@ -155,6 +174,7 @@ PpeStencil ppeStencilMorris(const Geometry& g, double eta2_factor) {
   const double eta2 = eta2_factor * g.h * g.h;
   PpeStencil st;
   st.c.resize(g.neighbours.pairCount());
+  st.weak_row.assign(g.particleCount(), 0);
   const auto n = static_cast<std::ptrdiff_t>(g.particleCount());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i)

@@ -23,6 +23,13 @@ struct Sph2Settings {
   /// Fallback when the reciprocal condition number (L1 estimate) of M_i is below this.
   double min_M_rcond = 1e-6;
   double eta2_factor = 0.01;
+  /// A PPE stencil row whose diagonal sum_j c_ij is below this fraction of sum_j |c_ij|
+  /// takes Morris coefficients instead. Near a free surface the SPH(2) row can lose its
+  /// diagonal (negative sum): such a row gives no maximum principle, and on the dam break's
+  /// thin front it produced -55 kPa and a 7 m/s particle within one step. Interior rows
+  /// have all c_ij > 0 (ratio 1), so any value in (0, 1) only catches the bad rows; 0
+  /// switches the check off.
+  double min_stencil_dominance = 0.5;
   void validate() const;
 };
 
@@ -30,10 +37,10 @@ using Matrix23 = Eigen::Matrix<double, 2, 3>;
 
 struct Sph2Geometry {
   Sph2Settings settings;
-  std::vector<double> F_ij;            ///< per pair: r_ij . grad~ w_ij / |r_ij|^4
-  std::vector<Matrix23> G;             ///< per particle: sum_k V_k grad~ w_ik q_ik^T
-  std::vector<Eigen::Matrix3d> M_inv;  ///< per particle, zero on fallback
-  std::vector<std::uint8_t> fallback;  ///< 1 where M_i was not invertible
+  std::vector<double> F_ij;           ///< per pair: r_ij . grad~ w_ij / |r_ij|^4
+  std::vector<Matrix23> G;            ///< per particle: sum_k V_k grad~ w_ik q_ik^T
+  std::vector<Eigen::Matrix3d> M_inv; ///< per particle, zero on fallback
+  std::vector<std::uint8_t> fallback; ///< 1 where M_i was not invertible
   std::size_t fallback_count = 0;
 };
 
@@ -46,10 +53,10 @@ inline Eigen::Vector3d quadraticMonomials(const Vec2& r) {
 
 /// The SPH(2) derivatives of one scalar field.
 struct Sph2Derivatives {
-  std::vector<Vec2> gradient;            ///< SPH(2) gradient (exact for quadratics)
-  std::vector<Eigen::Vector3d> hessian;  ///< (phi_xx, phi_yy, phi_xy)
-  std::vector<double> laplacian;         ///< phi_xx + phi_yy
-  std::size_t fallback_count = 0;        ///< particles that used the lower-order operators
+  std::vector<Vec2> gradient;           ///< SPH(2) gradient (exact for quadratics)
+  std::vector<Eigen::Vector3d> hessian; ///< (phi_xx, phi_yy, phi_xy)
+  std::vector<double> laplacian;        ///< phi_xx + phi_yy
+  std::size_t fallback_count = 0;       ///< particles that used the lower-order operators
 };
 
 /// Hessian, Laplacian and SPH(2) gradient of phi in one pass:
@@ -66,7 +73,8 @@ std::vector<double> laplacianSph2(const Geometry& g, const Sph2Geometry& s,
 /// (difference form); the matrix is not symmetric. Fallback rows hold Morris coefficients.
 struct PpeStencil {
   std::vector<double> c;
-  std::size_t fallback_count = 0;
+  std::size_t fallback_count = 0; ///< rows with Morris coefficients (M_i or dominance)
+  std::vector<std::uint8_t> weak_row; ///< per particle: SPH(2) diagonal too weak, Morris row
 };
 
 PpeStencil ppeStencilSph2(const Geometry& g, const Sph2Geometry& s);

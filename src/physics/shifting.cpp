@@ -1,6 +1,7 @@
 #include "physics/shifting.hpp"
 
 #include "operators/basic_operators.hpp"
+#include "physics/wall_guard.hpp"
 #include "surface/free_surface.hpp"
 
 #include <algorithm>
@@ -29,11 +30,28 @@ Vec2 fickianShift(const Geometry& g, std::size_t i, double w_dx) {
   return -sum;
 }
 
+/// phi_i + grad phi_i . dr_i, limited to the range of phi over i and its fluid neighbours.
+/// In splashes and thin sheets the velocity varies by metres per second over one spacing
+/// and the corrected gradient of a nearly singular L_i is large: unlimited, the first-order
+/// carry turned shifts of 0.1 dx into accelerations of 100 m/s^2 at the dam-break front.
+/// Limited, a shift interpolates between neighbouring values and never makes new extrema.
+double carried(const Geometry& g, std::span<const Kind> kind, std::span<const double> phi,
+               const Vec2& grad, std::size_t i, const Vec2& dr) {
+  double lo = phi[i], hi = phi[i];
+  for (std::uint32_t j : g.neighbours.row(i))
+    if (kind[j] == Kind::Fluid) {
+      lo = std::min(lo, phi[j]);
+      hi = std::max(hi, phi[j]);
+    }
+  return std::clamp(phi[i] + grad.dot(dr), lo, hi);
+}
+
 } // namespace
 
 ShiftReport shiftParticles(const Geometry& g, const ShiftingSettings& s, double dx, double dt,
                            double w_dx, std::span<const Kind> kind,
-                           std::span<const std::uint8_t> free_surface, std::span<Vec2> position,
+                           std::span<const std::uint8_t> free_surface,
+                           std::span<const Vec2> wall_normal, std::span<Vec2> position,
                            std::span<Vec2> velocity, std::span<double> pressure) {
   const std::size_t n = g.particleCount();
   std::vector<Vec2> dr(n, Vec2::Zero());
@@ -55,23 +73,30 @@ ShiftReport shiftParticles(const Geometry& g, const ShiftingSettings& s, double 
     }
     dr[i] = d;
   }
-  // Carried fields follow the shift to first order (corrected gradients at the old places).
+  // The Fickian shift pushes away from crowded places; on a compressed layer above a floor
+  // that is into the floor, where nothing else stops it.
+  if (!wall_normal.empty())
+    removeWallApproach(g, kind, wall_normal, dx, dr);
+  // Carried fields follow the shift to first order (corrected gradients at the old places),
+  // limited to their neighbourhood's range.
   std::vector<double> vx(n), vy(n);
   for (std::size_t i = 0; i < n; ++i) {
     vx[i] = velocity[i].x();
     vy[i] = velocity[i].y();
   }
+  const std::vector<double> p(pressure.begin(), pressure.end());
   const auto gvx = gradientCorrected(g, vx), gvy = gradientCorrected(g, vy);
-  const auto gp = gradientCorrected(g, std::vector<double>(pressure.begin(), pressure.end()));
+  const auto gp = gradientCorrected(g, p);
   ShiftReport report;
   report.capped = capped;
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != Kind::Fluid || dr[i].isZero())
       continue;
     position[i] += dr[i];
-    velocity[i] += Vec2(gvx[i].dot(dr[i]), gvy[i].dot(dr[i]));
+    velocity[i] =
+        Vec2(carried(g, kind, vx, gvx[i], i, dr[i]), carried(g, kind, vy, gvy[i], i, dr[i]));
     if (!free_surface[i]) // the surface keeps its Dirichlet p = 0
-      pressure[i] += gp[i].dot(dr[i]);
+      pressure[i] = carried(g, kind, p, gp[i], i, dr[i]);
     ++report.shifted;
     report.max_shift = std::max(report.max_shift, dr[i].norm());
   }

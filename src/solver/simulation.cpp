@@ -4,6 +4,7 @@
 #include "operators/basic_operators.hpp"
 #include "physics/momentum.hpp"
 #include "physics/shifting.hpp"
+#include "physics/wall_guard.hpp"
 #include "pressure/ppe.hpp"
 #include "solver/step_checks.hpp"
 
@@ -168,6 +169,10 @@ struct Simulation::Impl {
     const PpeStencil stencil = def.scheme.ppe.laplacian == PpeLaplacian::Sph2
                                    ? ppeStencilSph2(geometry, sph2)
                                    : ppeStencilMorris(geometry, def.scheme.sph2.eta2_factor);
+    diag.weak_ppe_rows = 0;
+    for (std::size_t i = 0; i < next.size(); ++i)
+      diag.weak_ppe_rows +=
+          stencil.weak_row[i] && next.kind[i] == Kind::Fluid && !next.free_surface[i];
     assemblePpe(geometry, stencil, ppeInputs(), pressureSource(), ppe);
   }
 
@@ -219,28 +224,12 @@ struct Simulation::Impl {
     }
   }
 
-  /// A fluid particle within half a spacing of the wall layer (along the wall's normal) does
-  /// not move further towards it: the normal component of its velocity into the wall is
-  /// removed. The PPE keeps the fluid off the walls; this catches the thin surface layers
-  /// (no PPE rows) that it leaves too weakly held.
+  /// Fluid closer than one spacing to the wall layer does not move further towards it. The
+  /// PPE keeps the fluid off the walls; this catches the thin surface layers (no PPE rows)
+  /// that it leaves too weakly held.
   void stopAtWalls() {
-    if (!def.tank)
-      return;
-    const auto& nl = geometry.neighbours;
-    for (std::size_t i = 0; i < next.size(); ++i) {
-      if (next.kind[i] != Kind::Fluid)
-        continue;
-      for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-        const std::uint32_t j = nl.indices[k];
-        if (next.kind[j] != Kind::Wall)
-          continue;
-        const Vec2& n = wall_normal[j];
-        const double gap = -geometry.r_ij[k].dot(n); // distance from the wall particle inwards
-        const double tangential = (geometry.r_ij[k] + gap * n).norm();
-        if (gap < 0.5 * def.dx && tangential < 0.5 * def.dx && next.velocity[i].dot(n) > 0.0)
-          next.velocity[i] -= next.velocity[i].dot(n) * n;
-      }
-    }
+    if (def.tank)
+      removeWallApproach(geometry, next.kind, wall_normal, def.dx, next.velocity);
   }
 
   /// OPS on the geometry at r* (the positions moved by dt^2 |grad p| / rho since).
@@ -249,7 +238,9 @@ struct Simulation::Impl {
       return;
     PhaseTimer t(diag.seconds.shift);
     isph2::shiftParticles(geometry, def.scheme.shifting, def.dx, def.time.dt, w_dx, next.kind,
-                          next.free_surface, next.position, next.velocity, next.pressure);
+                          next.free_surface,
+                          def.tank ? std::span<const Vec2>(wall_normal) : std::span<const Vec2>(),
+                          next.position, next.velocity, next.pressure);
     for (Vec2& r : next.position)
       r = def.periodic.wrap(r);
   }

@@ -47,6 +47,7 @@ struct StepDiagnostics {
   double ppe_residual = 0;
   bool ppe_converged = true;
   std::size_t L_fallbacks = 0, M_fallbacks = 0;
+  std::size_t weak_ppe_rows = 0; ///< SPH(2) PPE rows replaced by Morris (weak diagonal)
   PhaseTimes seconds;
 };
 

@@ -98,7 +98,7 @@ void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagno
 std::vector<std::string> diagnosticsColumns() {
   return {"step",        "time",          "dt",           "kinetic_energy", "potential_energy",
           "total_energy", "max_speed",    "surface_particles", "ppe_iterations", "ppe_residual",
-          "ppe_converged", "L_fallbacks", "M_fallbacks",  "s_neighbours",   "s_geometry",
+          "ppe_converged", "L_fallbacks", "M_fallbacks", "weak_ppe_rows",  "s_neighbours",   "s_geometry",
           "s_predict",   "s_surface",     "s_assemble",   "s_solve",        "s_correct",
           "s_shift",     "s_diagnostics", "s_total"};
 }
@@ -118,6 +118,7 @@ std::vector<double> diagnosticsRow(const StepDiagnostics& d) {
           d.ppe_converged ? 1.0 : 0.0,
           static_cast<double>(d.L_fallbacks),
           static_cast<double>(d.M_fallbacks),
+          static_cast<double>(d.weak_ppe_rows),
           s.neighbours,
           s.geometry,
           s.predict,

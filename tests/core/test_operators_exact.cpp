@@ -80,7 +80,9 @@ TEST_CASE("SPH(2) gradient, Hessian and Laplacian are exact for quadratics on pa
 
 TEST_CASE("the PPE stencil reproduces the SPH(2) Laplacian of any field", "[operators][exact]") {
   const Setup s = perturbedPatch(0.4);
-  const Sph2Geometry s2 = buildSph2Geometry(s.geometry);
+  Sph2Settings exact;
+  exact.min_stencil_dominance = 0.0; // the identity itself; the weak-row guard is tested below
+  const Sph2Geometry s2 = buildSph2Geometry(s.geometry, exact);
   const PpeStencil stencil = ppeStencilSph2(s.geometry, s2);
   const auto phi = test::sample(s.points, [](const Vec2& r) {
     return std::sin(9 * r.x()) * std::cos(5 * r.y()) + r.x() * r.x() * r.x();
@@ -95,6 +97,38 @@ TEST_CASE("the PPE stencil reproduces the SPH(2) Laplacian of any field", "[oper
   INFO("max |stencil - SPH(2)| = " << worst << ", max |SPH(2)| = " << scale);
   CHECK(worst <= 1e-10 * scale); // every particle, surface ones included
   CHECK(stencil.fallback_count == 0);
+}
+
+TEST_CASE("PPE stencil rows with a weak diagonal take Morris coefficients, the others stay SPH(2)",
+          "[operators][exact]") {
+  const Setup s = perturbedPatch(0.4);
+  const Sph2Geometry s2 = buildSph2Geometry(s.geometry); // default min_stencil_dominance 0.5
+  const Sph2Geometry raw = [&] {
+    Sph2Settings off;
+    off.min_stencil_dominance = 0.0;
+    return buildSph2Geometry(s.geometry, off);
+  }();
+  const PpeStencil guarded = ppeStencilSph2(s.geometry, s2);
+  const PpeStencil sph2 = ppeStencilSph2(s.geometry, raw);
+  const PpeStencil morris = ppeStencilMorris(s.geometry, s2.settings.eta2_factor);
+  const auto& nl = s.geometry.neighbours;
+  std::size_t weak = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    double diagonal = 0.0, magnitude = 0.0;
+    for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+      diagonal += sph2.c[k];
+      magnitude += std::abs(sph2.c[k]);
+    }
+    const bool expect_weak = diagonal < 0.5 * magnitude;
+    CHECK(static_cast<bool>(guarded.weak_row[i]) == expect_weak);
+    const PpeStencil& expected = expect_weak ? morris : sph2;
+    for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
+      CHECK(guarded.c[k] == expected.c[k]);
+    weak += expect_weak;
+  }
+  for (std::size_t i : s.interior)
+    CHECK_FALSE(guarded.weak_row[i]); // full support: every c_ij > 0
+  CHECK(guarded.fallback_count == weak);
 }
 
 TEST_CASE("divergences: corrected is exact for linear fields, near-surface switches on det L",
