@@ -42,7 +42,8 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"time", {"dt", "end", "cfl", "viscous", "gravity"}},
       {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha",
                   "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
-                  "min_L_condition", "min_M_rcond", "min_stencil_dominance", "eta2_factor", "surface", "shifting"}},
+                  "min_L_condition", "min_M_rcond", "min_stencil_dominance", "eta2_factor",
+                  "wall_approach_pressure", "clamp_negative_pressure", "surface", "shifting"}},
       {"scheme.surface",
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
       {"scheme.shifting", {"enabled", "coefficient", "max_fraction"}},
@@ -353,6 +354,8 @@ void readScheme(const Reader& r, const table& root, CaseDefinition& d) {
   r.readEnum(*s, "scheme", "divergence", c.ppe.divergence, parseDivergenceForm);
   r.read(*s, "scheme", "near_surface_det", c.ppe.near_surface_det);
   r.read(*s, "scheme", "alpha", c.ppe.alpha);
+  r.read(*s, "scheme", "wall_approach_pressure", c.ppe.wall_approach_pressure);
+  r.read(*s, "scheme", "clamp_negative_pressure", c.ppe.clamp_negative_pressure);
   r.readEnum(*s, "scheme", "pressure_gradient", c.pressure_gradient, parsePressureGradientForm);
   r.readEnum(*s, "scheme", "gradient_kernel", c.gradient_kernel, parseGradientKernel);
   r.readEnum(*s, "scheme", "viscous_laplacian", c.viscous_laplacian, parseViscousLaplacian);

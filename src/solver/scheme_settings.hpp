@@ -47,6 +47,17 @@ struct PpeSettings {
   /// supported particle at t = 0. Near the surface (det L <= near_surface_det) only
   /// compression is corrected: a truncated kernel's deficit is not an expansion [choice].
   double alpha = 0.0;
+  /// The wall rows' no-penetration pressure for free-surface fluid approaching a wall
+  /// (rho0/dt times approach speed times depth). Off by default: the kernel gradient of an
+  /// isolated splash particle does not see that pressure as a clean p / depth, and on the
+  /// 5 mm dam break it threw such particles back from the far wall at 10 m/s (measured).
+  /// Without it, the kinematic wall guard (physics/wall_guard) stops the approach.
+  bool wall_approach_pressure = false;
+  /// Negative pressures set to 0 after the solve [choice; the paper is silent]: for
+  /// violent free-surface flows (dam break) where suction spikes in thin sheets and splash
+  /// pulled particles at 6 m/s; wrong where the flow has real negative pressure (the
+  /// rotating square's centre is at -0.147 rho omega^2 L^2), so it is off by default.
+  bool clamp_negative_pressure = false;
   void validate() const;
 };
 

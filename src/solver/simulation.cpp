@@ -158,8 +158,10 @@ struct Simulation::Impl {
     in.position = next.position;
     in.gravity = def.physics.gravity;
     in.density = def.physics.density;
-    in.velocity = next.velocity;
-    in.wall_normal = wall_normal;
+    if (def.scheme.ppe.wall_approach_pressure) { // empty spans switch the term off
+      in.velocity = next.velocity;
+      in.wall_normal = wall_normal;
+    }
     in.dt = def.time.dt;
     return in;
   }
@@ -188,7 +190,10 @@ struct Simulation::Impl {
       throw NumericalFailure("PPE", next.step + 1, next.time + def.time.dt, -1, Vec2::Zero(),
                              solver->name() + ": " + report.message);
     scatterPressure(ppe, ppeInputs(), x, next.pressure);
-    if (def.scheme.pressure_gradient == PressureGradientForm::Symmetric)
+    if (def.scheme.ppe.clamp_negative_pressure)
+      for (double& p : next.pressure)
+        p = std::max(p, 0.0);
+    else if (def.scheme.pressure_gradient == PressureGradientForm::Symmetric)
       clampWallSuction();
   }
 
