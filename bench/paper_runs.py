@@ -45,6 +45,16 @@ RUNS = {
                                       "resolution.dx=0.02"],
                                      "rotating square, dx 2 cm, conventional ISPH"),
 }
+# Shorter runs of the other cases, for the cost per phase of each case and scheme.
+for _scheme in ("isph2", "conventional"):
+    RUNS[f"hydrostatic_{_scheme}"] = ("cases/hydrostatic.toml",
+                                      ["--scheme", _scheme, "--until", "0.2"],
+                                      f"hydrostatic tank, dx 1 cm, 0.2 s, {_scheme}")
+    RUNS[f"martin_moyce_{_scheme}"] = ("cases/dam_break_mm2.toml", ["--scheme", _scheme],
+                                       f"Martin & Moyce column, dx 1 cm, T = 3.5, {_scheme}")
+    RUNS[f"taylor_green_{_scheme}"] = ("cases/taylor_green.toml",
+                                       ["--scheme", _scheme, "--until", "0.1"],
+                                       f"Taylor-Green vortex, case resolution, 0.1 s, {_scheme}")
 
 PHASES = ["s_neighbours", "s_geometry", "s_predict", "s_surface", "s_assemble", "s_solve",
           "s_correct", "s_shift", "s_diagnostics"]
@@ -103,10 +113,11 @@ def summarise(results):
             ns = 1e9 * p["total"] / (p["steps"] * max(n, 1))
             shares = ", ".join(f"{k[2:]} {100 * v / p['total']:.0f}" for k, v in p["phase"].items()
                                if v / p["total"] >= 0.01)
-            ke = p["ke1"] / p["ke0"] if p["ke0"] else float("nan")
-            e = p["e1"] / p["e0"] if p["e0"] else float("nan")
+            # A run from rest has no kinetic energy to compare with.
+            ke = f"{p['ke1'] / p['ke0']:.4f}" if p["ke0"] > 0 else "(from rest)"
+            e = f"{p['e1'] / p['e0']:.4f}" if p["e0"] else "-"
             lines.append(f"| {r['name']} ({n} particles) | {outcome} | {p['steps']} | "
-                         f"{r['wall']:.0f} | {ms:.1f} | {ns:.0f} | {shares} | {ke:.4f} | {e:.4f} |")
+                         f"{r['wall']:.0f} | {ms:.1f} | {ns:.0f} | {shares} | {ke} | {e} |")
         else:
             lines.append(f"| {r['name']} | {outcome} | - | {r['wall']:.0f} | - | - | - | - | - |")
     lines.append("")

@@ -42,16 +42,20 @@ std::vector<Vec2> viscousAcceleration(const Geometry& g, const Sph2Geometry* sph
         a[i] = nu * fluidOnlyMorris(g, v, kind, static_cast<std::size_t>(i), eta2);
     return a;
   }
+  // The SPH(2) Laplacian as its stencil: the same values, except that rows with a weak
+  // diagonal (sparse splash, near-singular M_i) take Morris weights, as in the PPE. Applied
+  // directly there, nu lap v reached 10^4 m/s^2 in the dam break's splash.
+  PpeStencil stencil;
+  if (laplacian == ViscousLaplacian::Sph2) {
+    if (!sph2)
+      throw std::logic_error("viscousAcceleration: SPH(2) Laplacian without SPH(2) geometry");
+    stencil = ppeStencilSph2(g, *sph2);
+  }
   for (int c = 0; c < 2; ++c) {
     const std::vector<double> vc = component(v, c);
-    std::vector<double> lap;
-    if (laplacian == ViscousLaplacian::Sph2) {
-      if (!sph2)
-        throw std::logic_error("viscousAcceleration: SPH(2) Laplacian without SPH(2) geometry");
-      lap = laplacianSph2(g, *sph2, vc);
-    } else {
-      lap = laplacianMorris(g, vc);
-    }
+    const std::vector<double> lap = laplacian == ViscousLaplacian::Sph2
+                                        ? applyStencil(g, stencil, vc)
+                                        : laplacianMorris(g, vc);
     for (std::size_t i = 0; i < n; ++i)
       if (kind[i] == Kind::Fluid)
         a[i][c] = nu * lap[i];
