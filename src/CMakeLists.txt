@@ -17,14 +17,18 @@ add_library(isph2_core STATIC
   solver/initial_fields.cpp
   solver/step_checks.cpp
   solver/observables.cpp
+  solver/wave_gauges.cpp
+  solver/solitary_wave.cpp
   solver/simulation.cpp
   cases/scene_builder.cpp
   pressure/linear_solver.cpp
   pressure/ppe.cpp
   physics/momentum.cpp
   physics/shifting.cpp
+  physics/piston.cpp
   cases/case_definition.cpp
   cases/case_loader.cpp
+  cases/wavemaker_loader.cpp
 )
 add_library(ISPH2::core ALIAS isph2_core)
 target_include_directories(isph2_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

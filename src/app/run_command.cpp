@@ -81,7 +81,7 @@ Outputs openOutputs(const LoadedCase& c, const std::string& out_dir) {
   out.particles.open((out.dir / "particles.h5").string());
   out.diagnostics.open((out.dir / "diagnostics.csv").string(), diagnosticsColumns());
   out.observables.open((out.dir / "observables.csv").string(),
-                       observableColumns(c.definition.observables));
+                       observableColumns(c.definition));
   return out;
 }
 

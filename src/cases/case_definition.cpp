@@ -3,6 +3,7 @@
 // loader only has to prefix the file name.
 #include "cases/case_definition.hpp"
 #include "cases/case_loader.hpp"
+#include "cases/wavemaker_loader.hpp"
 #include "solver/enum_names.hpp"
 
 #include "kernels/kernels.hpp"
@@ -199,6 +200,7 @@ void CaseDefinition::validate() const {
   validatePart("scheme", scheme);
   validatePart("physics", physics);
   validatePart("time", time);
+  validateWaveSections(*this);
 }
 
 void setDefaultDomain(CaseDefinition& d) {
@@ -252,12 +254,13 @@ constexpr EnumNames<InitialPressure, 4> kPressureNames{{
     {InitialPressure::RotatingSquareSeries, "rotating_square_series"},
     {InitialPressure::TaylorGreen, "taylor_green"},
 }};
-constexpr EnumNames<ObservableSet, 5> kObservableNames{{
+constexpr EnumNames<ObservableSet, 6> kObservableNames{{
     {ObservableSet::None, "none"},
     {ObservableSet::Hydrostatic, "hydrostatic"},
     {ObservableSet::DamBreak, "dam_break"},
     {ObservableSet::RotatingSquare, "rotating_square"},
     {ObservableSet::TaylorGreen, "taylor_green"},
+    {ObservableSet::SolitaryWave, "solitary_wave"},
 }};
 
 } // namespace

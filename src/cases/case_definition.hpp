@@ -3,6 +3,7 @@
 #pragma once
 
 #include "neighbours/periodicity.hpp"
+#include "physics/piston.hpp"
 #include "solver/scheme_settings.hpp"
 
 #include <optional>
@@ -28,7 +29,7 @@ struct Tank {
 enum class InitialVelocity { Rest, RigidRotation, TaylorGreen };
 enum class InitialPressure { Zero, Hydrostatic, RotatingSquareSeries, TaylorGreen };
 /// Which observables the case records (observables.csv).
-enum class ObservableSet { None, Hydrostatic, DamBreak, RotatingSquare, TaylorGreen };
+enum class ObservableSet { None, Hydrostatic, DamBreak, RotatingSquare, TaylorGreen, SolitaryWave };
 
 struct InitialConditions {
   InitialVelocity velocity = InitialVelocity::Rest;
@@ -40,6 +41,12 @@ struct InitialConditions {
 struct OutputSettings {
   double interval = 0.01; ///< simulated seconds between particle outputs
   double diagnostics_interval = 0.0; ///< 0: every step
+};
+
+/// Where a wave case measures (observables solitary_wave; see wave_gauges.hpp).
+struct WaveProbes {
+  std::vector<double> gauges; ///< x of the free-surface gauges [m]
+  std::vector<Vec2> velocity; ///< points (x, y) of the horizontal-velocity probes [m]
 };
 
 struct CaseDefinition {
@@ -58,6 +65,9 @@ struct CaseDefinition {
   TimeSettings time;
   OutputSettings output;
   ObservableSet observables = ObservableSet::None;
+  /// A piston wave maker in place of the tank's left wall (only when the case declares one).
+  std::optional<WaveMaker> wave_maker;
+  WaveProbes probes;
   /// Throws std::invalid_argument naming the key and value (e.g. "resolution.dx = -1").
   void validate() const;
 };

@@ -4,6 +4,7 @@
 #include "cases/case_loader.hpp"
 
 #include "cases/toml_text.hpp"
+#include "cases/wavemaker_loader.hpp"
 #include "kernels/kernels.hpp"
 
 #include <toml++/toml.h>
@@ -29,7 +30,7 @@ using toml_text::writeTable;
 const std::map<std::string, std::vector<std::string>>& schema() {
   static const std::map<std::string, std::vector<std::string>> s = {
       {"", {"case", "geometry", "resolution", "physics", "initial", "time", "scheme", "solver",
-            "output"}},
+            "output", "wave_maker", "gauges"}},
       {"case", {"name", "description", "observables"}},
       {"geometry", {"tank", "fluid", "periodic", "domain"}},
       {"geometry.tank", {"width", "height"}},
@@ -49,6 +50,8 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"solver", {"type", "tolerance", "max_iterations", "ilut_drop_tolerance",
                   "ilut_fill_factor", "warm_start", "fail_on_no_convergence"}},
       {"output", {"interval", "diagnostics_interval"}},
+      {"wave_maker", {"motion", "wave_height", "depth", "k_lambda", "table", "start"}},
+      {"gauges", {"elevation", "velocity"}},
   };
   return s;
 }
@@ -464,6 +467,7 @@ LoadedCase loadCaseText(std::string_view toml_text, const std::string& source_na
   readSolver(r, root, d.scheme.solver);
   readPhysicsAndInitial(r, root, d);
   readTimeAndOutput(r, root, d);
+  readWaveSections(r, root, d);
   if (!explicit_domain)
     setDefaultDomain(d);
   try {

@@ -3,7 +3,8 @@
 //
 // Schema (every key optional unless marked; absent keys keep the structs' defaults):
 //   [case]        name (default: file stem), description,
-//                 observables = none|hydrostatic|dam_break|rotating_square|taylor_green
+//                 observables = none|hydrostatic|dam_break|rotating_square|taylor_green|
+//                 solitary_wave
 //   [geometry]    tank = {width, height}; fluid = [{origin = [x, y], size = [w, h]}, ...]
 //                 (required); periodic = {x = bool, y = bool, lo = [..], hi = [..]};
 //                 domain = {lo = [..], hi = [..]} (default: see defaultDomain below)
@@ -22,6 +23,8 @@
 //   [solver]      type = bicgstab_ilut|bicgstab_diagonal|umfpack, tolerance, max_iterations,
 //                 ilut_drop_tolerance, ilut_fill_factor, warm_start, fail_on_no_convergence
 //   [output]      interval, diagnostics_interval
+//   [wave_maker]  motion = goring|table, wave_height, depth, k_lambda, table, start
+//   [gauges]      elevation = [x, ...], velocity = [[x, y], ...]  (see wavemaker_loader.hpp)
 #pragma once
 
 #include "cases/case_definition.hpp"

@@ -39,6 +39,9 @@ void addFluidBlocks(const CaseDefinition& def, ParticleSet& p) {
 
 /// Layers outside the fluid region: layer 0 is the wall (PPE unknowns), the others dummy
 /// particles. ceil(support / dx) layers let a wall particle's support be filled too.
+/// A wave maker replaces the left wall above the floor by piston particles, all layers of
+/// them PPE unknowns (each extrapolates the fluid pressure, ppe.hpp), since dummy particles
+/// mirror fixed wall particles and the piston moves; the floor runs on under it.
 void addTank(const CaseDefinition& def, ParticleSet& p) {
   const Tank& tank = *def.tank;
   const double support = kernelSupport(makeKernel(def.scheme.kernel, def.scheme.h_over_dx * def.dx));
@@ -52,7 +55,9 @@ void addTank(const CaseDefinition& def, ParticleSet& p) {
       const int layer = std::max(layer_x, layer_y);
       if (layer < 0)
         continue; // inside the tank
-      p.add(def.dx * Vec2(i + 0.5, j + 0.5), layer == 0 ? Kind::Wall : Kind::Dummy, m, rho);
+      const bool piston = def.wave_maker && i < 0 && j >= 0;
+      const Kind kind = piston ? Kind::Piston : (layer == 0 ? Kind::Wall : Kind::Dummy);
+      p.add(def.dx * Vec2(i + 0.5, j + 0.5), kind, m, rho);
     }
 }
 

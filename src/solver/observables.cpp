@@ -1,6 +1,7 @@
 #include "solver/observables.hpp"
 
 #include "solver/initial_fields.hpp"
+#include "solver/solitary_wave.hpp"
 #include "solver/step_checks.hpp"
 
 #include <algorithm>
@@ -19,8 +20,15 @@ std::vector<std::string> observableColumns(ObservableSet set) {
     return {"time", "p_centre", "p_centre_exact_t0", "kinetic_energy", "angular_momentum"};
   case ObservableSet::TaylorGreen:
     return {"time", "velocity_error", "kinetic_energy", "kinetic_energy_exact"};
+  case ObservableSet::SolitaryWave: return solitaryWaveColumns(WaveProbes{});
   }
   return {"time"};
+}
+
+std::vector<std::string> observableColumns(const CaseDefinition& def) {
+  if (def.observables == ObservableSet::SolitaryWave)
+    return solitaryWaveColumns(def.probes);
+  return observableColumns(def.observables);
 }
 
 double probePressure(const ParticleSet& p, const Vec2& at, double dx) {
@@ -132,6 +140,7 @@ std::vector<double> observe(const CaseDefinition& def, const ParticleSet& p) {
   case ObservableSet::DamBreak: return damBreak(def, p);
   case ObservableSet::RotatingSquare: return rotatingSquare(def, p);
   case ObservableSet::TaylorGreen: return taylorGreen(def, p);
+  case ObservableSet::SolitaryWave: return observeSolitaryWave(def, p);
   }
   return {p.time};
 }

@@ -18,7 +18,12 @@ namespace isph2 {
 ///   rotating_square: time, p_centre, p_centre_exact_t0, kinetic_energy, angular_momentum
 ///   taylor_green:    time, velocity_error (RMS |v - v_exact| / U), kinetic_energy,
 ///                    kinetic_energy_exact
+///   solitary_wave:   time, paddle_X, paddle_U, then per gauge at x: eta_x<x>,
+///                    eta_theory_x<x>; crest_x, crest_eta, crest_x_theory; per velocity
+///                    probe at (x, y): u_x<x>_y<y>, u_theory_x<x>_y<y> (solitary_wave.hpp)
+/// The solitary-wave columns depend on the case's gauges: use the CaseDefinition overload.
 std::vector<std::string> observableColumns(ObservableSet set);
+std::vector<std::string> observableColumns(const CaseDefinition& def);
 
 /// One row of observables for the state.
 std::vector<double> observe(const CaseDefinition& def, const ParticleSet& p);

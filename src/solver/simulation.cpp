@@ -3,6 +3,7 @@
 #include "cases/scene_builder.hpp"
 #include "operators/basic_operators.hpp"
 #include "physics/momentum.hpp"
+#include "physics/piston.hpp"
 #include "physics/shifting.hpp"
 #include "pressure/ppe.hpp"
 #include "solver/step_checks.hpp"
@@ -348,6 +349,7 @@ struct Simulation::Impl {
   const StepDiagnostics& step() {
     next = state;
     diag = StepDiagnostics{};
+    movePiston(def.wave_maker, def.time.dt, next); // the paddle to its place at t + dt
     predictVelocity();
     advect();
     updateNeighbours(next.position);

@@ -94,7 +94,7 @@ const char* PresetName(int preset)
 void AddObservables(const isph2::CaseDefinition& def, const isph2::ParticleSet& s,
   vtkFieldData* fd)
 {
-  const std::vector<std::string> columns = isph2::observableColumns(def.observables);
+  const std::vector<std::string> columns = isph2::observableColumns(def);
   const std::vector<double> row = isph2::observe(def, s);
   for (std::size_t i = 1; i < columns.size() && i < row.size(); ++i) // 0 is the time
   {
