@@ -39,9 +39,9 @@ void addFluidBlocks(const CaseDefinition& def, ParticleSet& p) {
 
 /// Layers outside the fluid region: layer 0 is the wall (PPE unknowns), the others dummy
 /// particles. ceil(support / dx) layers let a wall particle's support be filled too.
-/// A wave maker replaces the left wall above the floor by piston particles, all layers of
-/// them PPE unknowns (each extrapolates the fluid pressure, ppe.hpp), since dummy particles
-/// mirror fixed wall particles and the piston moves; the floor runs on under it.
+/// A wave maker replaces the left wall above the floor by a piston: its layer 0 are piston
+/// particles (PPE unknowns like wall particles), its other layers dummies that mirror them
+/// (dummyMirrors) and move with them (movePiston); the floor runs on under it.
 void addTank(const CaseDefinition& def, ParticleSet& p) {
   const Tank& tank = *def.tank;
   const double support = kernelSupport(makeKernel(def.scheme.kernel, def.scheme.h_over_dx * def.dx));
@@ -56,7 +56,7 @@ void addTank(const CaseDefinition& def, ParticleSet& p) {
       if (layer < 0)
         continue; // inside the tank
       const bool piston = def.wave_maker && i < 0 && j >= 0;
-      const Kind kind = piston ? Kind::Piston : (layer == 0 ? Kind::Wall : Kind::Dummy);
+      const Kind kind = layer > 0 ? Kind::Dummy : (piston ? Kind::Piston : Kind::Wall);
       p.add(def.dx * Vec2(i + 0.5, j + 0.5), kind, m, rho);
     }
 }
@@ -97,7 +97,7 @@ std::vector<std::int64_t> dummyMirrors(const ParticleSet& p) {
   std::vector<Vec2> boundary;
   std::vector<std::size_t> index;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Wall || p.kind[i] == Kind::Dummy) {
+    if (p.kind[i] != Kind::Fluid) {
       boundary.push_back(p.position[i]);
       index.push_back(i);
     }
@@ -115,7 +115,8 @@ std::vector<std::int64_t> dummyMirrors(const ParticleSet& p) {
     double best = std::numeric_limits<double>::max();
     for (std::uint32_t b : nl.row(a)) {
       const double d = (boundary[b] - boundary[a]).squaredNorm();
-      if (p.kind[index[b]] == Kind::Wall && d < best) {
+      const bool mirrorable = p.kind[index[b]] == Kind::Wall || p.kind[index[b]] == Kind::Piston;
+      if (mirrorable && d < best) {
         best = d;
         mirror[index[a]] = static_cast<std::int64_t>(index[b]);
       }

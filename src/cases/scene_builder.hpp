@@ -21,8 +21,9 @@ ParticleCounts countKinds(const ParticleSet& particles);
 /// definition yields no fluid particle or places fluid outside the tank.
 ParticleSet buildParticles(const CaseDefinition& definition);
 
-/// For every dummy particle, the wall particle whose pressure it takes (index into the set);
-/// -1 for other kinds. Computed from positions: the nearest wall particle.
+/// For every dummy particle, the wall or piston particle whose pressure it takes (index into
+/// the set); -1 for other kinds. Computed from positions: the nearest wall or piston particle
+/// (a piston's dummies lie behind its face, nearer to it than to the floor).
 std::vector<std::int64_t> dummyMirrors(const ParticleSet& particles);
 
 /// Outward unit normal of every wall particle (towards its dummy layers), 0 for other kinds:

@@ -107,15 +107,22 @@ double WaveMaker::velocity(double t) const {
   return std::get<TableMotion>(motion).velocityAt(t - start);
 }
 
-void movePiston(const std::optional<WaveMaker>& wave_maker, double dt, ParticleSet& next) {
+void movePiston(const std::optional<WaveMaker>& wave_maker, double dt,
+                std::span<const std::int64_t> mirror, ParticleSet& next) {
   if (!wave_maker)
     return;
+  auto onPiston = [&](std::size_t i) {
+    if (next.kind[i] == Kind::Piston)
+      return true;
+    return next.kind[i] == Kind::Dummy && i < mirror.size() && mirror[i] >= 0 &&
+           next.kind[static_cast<std::size_t>(mirror[i])] == Kind::Piston;
+  };
   // Moved by the increment rather than set from a stored rest position, so a run continued
   // from any saved state moves the paddle on from where it stands.
   const double shift = wave_maker->position(next.time + dt) - wave_maker->position(next.time);
   const Vec2 v(wave_maker->velocity(next.time + dt), 0.0);
   for (std::size_t i = 0; i < next.size(); ++i)
-    if (next.kind[i] == Kind::Piston) {
+    if (onPiston(i)) {
       next.position[i].x() += shift;
       next.velocity[i] = v;
     }

@@ -15,7 +15,9 @@
 
 #include "particles/particle_set.hpp"
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -63,8 +65,11 @@ struct WaveMaker {
 };
 
 /// The one hook of the time step: moves the piston particles of `next` (a copy of the state
-/// at next.time) rigidly to the paddle position at next.time + dt and gives them the paddle
-/// velocity there. Does nothing without a wave maker.
-void movePiston(const std::optional<WaveMaker>& wave_maker, double dt, ParticleSet& next);
+/// at next.time), and the dummy particles that mirror them (`mirror`: per particle the wall
+/// or piston particle a dummy takes its pressure from, else -1), rigidly to the paddle
+/// position at next.time + dt and gives them the paddle velocity there. Does nothing without
+/// a wave maker.
+void movePiston(const std::optional<WaveMaker>& wave_maker, double dt,
+                std::span<const std::int64_t> mirror, ParticleSet& next);
 
 } // namespace isph2

@@ -93,6 +93,9 @@ void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::si
   if (!(weight > 0.0))
     return; // fluid only at the edge of the support: p = 0
   double approach = 0.0;
+  const Vec2 acceleration = in.previous_velocity.empty()
+                                ? Vec2::Zero()
+                                : Vec2((in.velocity[i] - in.previous_velocity[i]) / in.dt);
   for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
     const std::size_t f = g.neighbours.indices[k];
     if (in.kind[f] != Kind::Fluid)
@@ -100,6 +103,7 @@ void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::si
     const double a = g.w_ij[k] / weight;
     if (in.gravity)
       rhs -= a * in.density * in.gravity->dot(g.r_ij[k]); // r_ij = r_f - r_w
+    rhs += a * in.density * acceleration.dot(g.r_ij[k]);
     // Interior fluid rows see the wall through the divergence of v*; free-surface fluid has
     // no PPE row, so its approach is stopped here.
     if (!in.velocity.empty() && in.free_surface[f])

@@ -41,6 +41,11 @@ struct PpeInputs {
   std::span<const Vec2> velocity;
   std::span<const Vec2> wall_normal;
   double dt = 0.0;
+  /// Velocities at the start of the step: a moving wall's (piston's) acceleration
+  /// a_w = (v_w - v_w,prev) / dt enters its row as rho (g - a_w) . (r_w - r_f) (Adami, Hu &
+  /// Adams 2012), so the fluid follows a decelerating paddle instead of parting from it.
+  /// Empty: walls at rest.
+  std::span<const Vec2> previous_velocity;
 };
 
 struct PpeSystem {

@@ -161,6 +161,7 @@ struct Simulation::Impl {
     in.velocity = next.velocity;
     in.wall_normal = wall_normal;
     in.dt = def.time.dt;
+    in.previous_velocity = state.velocity; // a moving piston's acceleration
     return in;
   }
 
@@ -223,7 +224,7 @@ struct Simulation::Impl {
   /// A fluid particle within half a spacing of the wall layer (along the wall's normal) does
   /// not move further towards it: the normal component of its velocity into the wall is
   /// removed. The PPE keeps the fluid off the walls; this catches the thin surface layers
-  /// (no PPE rows) that it leaves too weakly held.
+  /// (no PPE rows) that it leaves too weakly held. A piston is a moving wall: relative to it.
   void stopAtWalls() {
     if (!def.tank)
       return;
@@ -233,13 +234,14 @@ struct Simulation::Impl {
         continue;
       for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const std::uint32_t j = nl.indices[k];
-        if (next.kind[j] != Kind::Wall)
+        if (next.kind[j] != Kind::Wall && next.kind[j] != Kind::Piston)
           continue;
         const Vec2& n = wall_normal[j];
         const double gap = -geometry.r_ij[k].dot(n); // distance from the wall particle inwards
         const double tangential = (geometry.r_ij[k] + gap * n).norm();
-        if (gap < 0.5 * def.dx && tangential < 0.5 * def.dx && next.velocity[i].dot(n) > 0.0)
-          next.velocity[i] -= next.velocity[i].dot(n) * n;
+        const double into = (next.velocity[i] - next.velocity[j]).dot(n);
+        if (gap < 0.5 * def.dx && tangential < 0.5 * def.dx && into > 0.0)
+          next.velocity[i] -= into * n;
       }
     }
   }
@@ -349,7 +351,7 @@ struct Simulation::Impl {
   const StepDiagnostics& step() {
     next = state;
     diag = StepDiagnostics{};
-    movePiston(def.wave_maker, def.time.dt, next); // the paddle to its place at t + dt
+    movePiston(def.wave_maker, def.time.dt, mirror, next); // the paddle to its place at t + dt
     predictVelocity();
     advect();
     updateNeighbours(next.position);

@@ -76,14 +76,30 @@ TEST_CASE("a wave maker replaces the tank's left wall by piston layers; no wave 
   CHECK(b.piston == 0);
   CHECK(a.fluid == b.fluid);
   CHECK(a.total() == b.total());
-  // 20 rows (tank height 0.4 / dx) of layers covering the kernel support (Wendland C2,
-  // h = 1.3 dx, support 2.6 dx: 3 layers).
-  CHECK(a.piston == 3 * 20);
-  for (std::size_t i = 0; i < with.size(); ++i)
+  // 20 rows (tank height 0.4 / dx) of one piston layer, and behind it the dummy layers that
+  // cover the kernel support (Wendland C2, h = 1.3 dx, support 2.6 dx: 2 more layers), each
+  // mirroring the piston particle of its row (so it moves with the piston).
+  CHECK(a.piston == 20);
+  CHECK(a.dummy == b.dummy);
+  const std::vector<std::int64_t> mirror = dummyMirrors(with);
+  std::size_t piston_dummies = 0;
+  for (std::size_t i = 0; i < with.size(); ++i) {
     if (with.kind[i] == Kind::Piston) {
-      CHECK(with.position[i].x() < 0.0);
+      CHECK(with.position[i].x() == Approx(-0.01));
       CHECK(with.position[i].y() > 0.0);
     }
+    if (with.kind[i] == Kind::Dummy && with.position[i].x() < 0.0 && with.position[i].y() > 0.0) {
+      REQUIRE(mirror[i] >= 0);
+      const auto m = static_cast<std::size_t>(mirror[i]);
+      CHECK(with.kind[m] == Kind::Piston);
+      CHECK(with.position[m].y() == Approx(with.position[i].y()));
+      ++piston_dummies;
+    }
+    // The floor and the corners below it mirror fixed walls.
+    if (with.kind[i] == Kind::Dummy && with.position[i].y() < 0.0)
+      CHECK(with.kind[static_cast<std::size_t>(mirror[i])] == Kind::Wall);
+  }
+  CHECK(piston_dummies == 2 * 20);
 }
 
 TEST_CASE("a table motion is read beside the case file", "[cases][wave]") {

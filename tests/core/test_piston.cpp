@@ -94,26 +94,37 @@ TEST_CASE("a table motion interpolates linearly; its velocity is the segment's s
   CHECK(wm.velocity(10.0) == 0.0);
 }
 
-TEST_CASE("movePiston moves only piston particles, by X(t + dt) - X(t), with velocity "
-          "X'(t + dt)",
+TEST_CASE("movePiston moves the piston and its dummies, by X(t + dt) - X(t), with velocity "
+          "X'(t + dt); nothing else",
           "[piston]") {
   ParticleSet p;
   p.add(Vec2(-0.01, 0.05), Kind::Piston, 1.0, 1000.0);
   p.add(Vec2(0.01, 0.05), Kind::Fluid, 1.0, 1000.0);
   p.add(Vec2(0.01, -0.01), Kind::Wall, 1.0, 1000.0);
+  p.add(Vec2(-0.03, 0.05), Kind::Dummy, 1.0, 1000.0); // behind the piston
+  p.add(Vec2(0.01, -0.03), Kind::Dummy, 1.0, 1000.0); // under the floor
+  const std::vector<std::int64_t> mirror = {-1, -1, -1, 0, 2};
   WaveMaker wm;
   wm.motion = paperWave();
   const GoringMotion& g = *wm.goring();
   p.time = 1.0;
-  movePiston(wm, 0.01, p);
-  CHECK(p.position[0].x() == Approx(-0.01 + g.position(1.01) - g.position(1.0)).epsilon(1e-12));
-  CHECK(p.velocity[0].x() == Approx(g.velocity(1.01)));
-  CHECK(p.velocity[0].y() == 0.0);
+  movePiston(wm, 0.01, mirror, p);
+  const double shift = g.position(1.01) - g.position(1.0);
+  REQUIRE(shift > 0.0);
+  for (std::size_t i : {0u, 3u}) {
+    INFO("particle " << i);
+    CHECK(p.velocity[i].x() == Approx(g.velocity(1.01)));
+    CHECK(p.velocity[i].y() == 0.0);
+  }
+  CHECK(p.position[0].x() == Approx(-0.01 + shift).epsilon(1e-12));
+  CHECK(p.position[3].x() == Approx(-0.03 + shift).epsilon(1e-12));
   CHECK(p.position[1] == Vec2(0.01, 0.05));
   CHECK(p.velocity[1] == Vec2::Zero());
   CHECK(p.position[2] == Vec2(0.01, -0.01));
+  CHECK(p.position[4] == Vec2(0.01, -0.03));
+  CHECK(p.velocity[4] == Vec2::Zero());
   // No wave maker: nothing moves.
   const ParticleSet before = p;
-  movePiston(std::nullopt, 0.01, p);
+  movePiston(std::nullopt, 0.01, mirror, p);
   CHECK(p.position == before.position);
 }
