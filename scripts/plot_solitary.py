@@ -10,7 +10,10 @@ observables.csv, diagnostics.csv). Writes, as PNG (matplotlib, Agg):
   solitary_gauges.png  free-surface elevation at each gauge against the Goring/Boussinesq
                        theory H sech^2(k (x - c t + lambda))
   solitary_crest.png   crest height H(x)/H0 along the flume (crest tracking and gauge maxima)
-  solitary_energy.png  kinetic, potential (from the still water) and total energy against time
+  solitary_energy.png  kinetic, potential and total energy of the wave against time: the
+                       energies above the still water's, less rho g h^2 X / 2 (the paddle's
+                       work against the hydrostatic force, which only lifts the displaced
+                       water), against the solitary-wave energy
   solitary_paddle.png  paddle displacement and velocity
 and prints (and writes to summary.txt) per run: crest height at each gauge, celerity from the
 crest's arrival times at the first and last gauge and from the tracked crest position, the
@@ -113,17 +116,41 @@ def summarise(run):
         c = linear_fit([a for a, _ in xs], [b for _, b in xs])
         lines.append(f"  celerity from the tracked crest over {xs[0][1]:.2f}-{xs[-1][1]:.2f} m: "
                      f"{c:.4f} m/s ({100 * (c / run.c - 1):+.2f} %)")
-    td, E = run.diag["time"], run.diag["total_energy"]
-    E0 = run.diag["potential_energy"][0]  # still water (the first row is after one step)
-    after = [(a, b) for a, b in zip(td, E) if a >= run.paddle_end]
-    wave_theory = 8 / (3 * math.sqrt(3)) * 1000 * run.g * run.H**1.5 * run.h**1.5
+    td, wave = run.diag["time"], wave_energy(run)
+    after = [(a, b) for a, b in zip(td, wave) if a >= run.paddle_end]
+    theory = solitary_energy(run)
     if after:
         (ts, Es), (te, Ee) = after[0], after[-1]
-        lines.append(f"  wave energy when the paddle stops (t = {ts:.2f} s): {Es - E0:.3f} J/m "
-                     f"(solitary-wave theory {wave_theory:.3f} J/m)")
+        lines.append(f"  wave energy when the paddle stops (t = {ts:.2f} s): {Es:.3f} J/m "
+                     f"(solitary-wave theory {theory:.3f} J/m)")
         lines.append(f"  total-energy drift {ts:.2f} -> {te:.2f} s: {Ee - Es:+.4f} J/m = "
-                     f"{100 * (Ee - Es) / (Es - E0):+.2f} % of the wave energy")
+                     f"{100 * (Ee - Es) / Es:+.2f} % of the wave energy")
     return lines
+
+
+def solitary_energy(run):
+    """Energy of a solitary wave per unit width, (8 / (3 sqrt 3)) rho g H^1.5 h^1.5 (half
+    kinetic, half potential)."""
+    return 8 / (3 * math.sqrt(3)) * 1000 * run.g * run.H**1.5 * run.h**1.5
+
+
+def paddle_lift(run, t):
+    """rho g h^2 X(t) / 2: the work of the paddle against the still water's hydrostatic force,
+    which lifts the water it displaces by h / 2 on average and is no part of the wave."""
+    obs_t, X = run.obs["time"], run.obs["paddle_X"]
+    out, j = [], 0
+    for tt in t:
+        while j + 1 < len(obs_t) and obs_t[j + 1] <= tt:
+            j += 1
+        out.append(0.5 * 1000 * run.g * run.h**2 * X[j])
+    return out
+
+
+def wave_energy(run):
+    """Total energy above the still water's, less the paddle's hydrostatic lift [J/m]."""
+    pe0 = run.diag["potential_energy"][0]  # still water (the first row is after one step)
+    lift = paddle_lift(run, run.diag["time"])
+    return [e - pe0 - l for e, l in zip(run.diag["total_energy"], lift)]
 
 
 def plot_gauges(runs, out):
@@ -176,18 +203,18 @@ def plot_energy(runs, out):
     fig, ax = plt.subplots(figsize=(8, 4))
     for run in runs:
         t = run.diag["time"]
-        ke, pe, te = run.diag["kinetic_energy"], run.diag["potential_energy"], run.diag["total_energy"]
-        pe0 = pe[0]
-        line, = ax.plot(t, [e - pe0 for e in te], lw=1.5, label=f"{run.label} total")
+        ke, pe = run.diag["kinetic_energy"], run.diag["potential_energy"]
+        lift = paddle_lift(run, t)
+        line, = ax.plot(t, wave_energy(run), lw=1.5, label=f"{run.label} total")
         ax.plot(t, ke, ":", color=line.get_color(), lw=1, label=f"{run.label} kinetic")
-        ax.plot(t, [e - pe0 for e in pe], "--", color=line.get_color(), lw=1,
+        ax.plot(t, [e - pe[0] - l for e, l in zip(pe, lift)], "--", color=line.get_color(), lw=1,
                 label=f"{run.label} potential")
     run = runs[0]
-    ax.axhline(8 / (3 * math.sqrt(3)) * 1000 * run.g * run.H**1.5 * run.h**1.5, color="k", lw=0.8,
-               ls="-.", label="solitary-wave energy (theory)")
+    ax.axhline(solitary_energy(run), color="k", lw=0.8, ls="-.",
+               label="solitary-wave energy (theory)")
     ax.axvline(run.paddle_end, color="grey", lw=0.8, ls=":")
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("energy above still water [J/m]")
+    ax.set_ylabel("wave energy [J/m]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
     ax.set_title("Energy (the paddle works until the dotted line)")

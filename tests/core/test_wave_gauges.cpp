@@ -112,6 +112,6 @@ TEST_CASE("a coarse short flume: the Goring paddle follows its law and the crest
                       << "; gauge at 2 m: max " << gauge_max);
   CHECK(std::abs(speed - g.celerity()) < 0.1 * g.celerity());
   CHECK(std::abs(crest_x[b] - (g.celerity() * t[b] - g.lambda())) < 0.3);
-  CHECK(std::abs(gauge_max - g.wave_height) < 0.25 * g.wave_height);
-  CHECK(std::abs(crest_eta[b] - g.wave_height) < 0.25 * g.wave_height);
+  CHECK(std::abs(gauge_max - g.wave_height) < 0.1 * g.wave_height);
+  CHECK(std::abs(crest_eta[b] - g.wave_height) < 0.1 * g.wave_height);
 }
