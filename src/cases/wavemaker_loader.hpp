@@ -29,11 +29,9 @@ std::string resolveBeside(const std::string& case_source, const std::string& nam
 /// std::invalid_argument "key = value: why" (called by CaseDefinition::validate).
 void validateWaveSections(const CaseDefinition& d);
 
-/// Reads [wave_maker] and [gauges] with the loader's Reader (its subtable, read, vec2,
-/// number and fail; see case_loader.cpp). Call after [geometry] and [physics] are read: the
-/// default depth and the gravity come from them.
+/// [wave_maker]: the motion and its parameters (see readWaveSections).
 template <class Reader>
-void readWaveSections(const Reader& r, const toml::table& root, CaseDefinition& d) {
+void readWaveMaker(const Reader& r, const toml::table& root, CaseDefinition& d) {
   if (const toml::table* t = r.subtable(root, "", "wave_maker")) {
     std::string motion;
     if (!t->get("motion"))
@@ -67,6 +65,11 @@ void readWaveSections(const Reader& r, const toml::table& root, CaseDefinition& 
     }
     d.wave_maker = wm;
   }
+}
+
+/// [gauges]: the x of the free-surface gauges and the points of the velocity probes.
+template <class Reader>
+void readGauges(const Reader& r, const toml::table& root, CaseDefinition& d) {
   if (const toml::table* t = r.subtable(root, "", "gauges")) {
     if (const toml::node* n = t->get("elevation")) {
       const auto* a = n->as_array();
@@ -85,6 +88,15 @@ void readWaveSections(const Reader& r, const toml::table& root, CaseDefinition& 
             r.vec2(*a->get(i), "gauges.velocity[" + std::to_string(i) + "]"));
     }
   }
+}
+
+/// Reads [wave_maker] and [gauges] with the loader's Reader (its subtable, read, vec2,
+/// number and fail; see case_loader.cpp). Call after [geometry] and [physics] are read: the
+/// default depth and the gravity come from them.
+template <class Reader>
+void readWaveSections(const Reader& r, const toml::table& root, CaseDefinition& d) {
+  readWaveMaker(r, root, d);
+  readGauges(r, root, d);
 }
 
 } // namespace isph2
