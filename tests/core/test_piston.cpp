@@ -1,6 +1,9 @@
 // The piston wave maker: the Goring motion against its defining equations, the table
 // motion, and the hook that moves the piston particles.
+#include "operators/geometry.hpp"
+#include "operators/sph2_operators.hpp"
 #include "physics/piston.hpp"
+#include "pressure/ppe.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -127,4 +130,62 @@ TEST_CASE("movePiston moves the piston and its dummies, by X(t + dt) - X(t), wit
   const ParticleSet before = p;
   movePiston(std::nullopt, 0.01, mirror, p);
   CHECK(p.position == before.position);
+}
+
+TEST_CASE("a moving wall's PPE row takes its acceleration: p_w = sum a (p_f + rho (g - a_w) . "
+          "(r_w - r_f))",
+          "[piston]") {
+  // A column of piston particles at x = -dx/2 beside a block of fluid, no gravity: the wall
+  // rows' right-hand side is then rho a_w . sum a_wf (r_f - r_w) alone.
+  const double dx = 0.01, rho = 1000.0, dt = 0.01;
+  std::vector<Vec2> r;
+  std::vector<Kind> kind;
+  for (int j = 0; j < 8; ++j) {
+    r.emplace_back(-0.5 * dx, (j + 0.5) * dx);
+    kind.push_back(Kind::Piston);
+    for (int i = 0; i < 8; ++i) {
+      r.emplace_back((i + 0.5) * dx, (j + 0.5) * dx);
+      kind.push_back(Kind::Fluid);
+    }
+  }
+  // A wall particle far from the fluid: p = 0 there, so the system has a Dirichlet condition
+  // and its right-hand side is not shifted to zero mean (ppe.hpp, periodic boxes).
+  r.emplace_back(1.0, 1.0);
+  kind.push_back(Kind::Wall);
+  const std::vector<double> volume(r.size(), dx * dx);
+  const Geometry g = buildGeometry(r, volume, makeKernel("wendland_c2", 1.3 * dx));
+  const PpeStencil stencil = ppeStencilMorris(g);
+  const std::vector<std::uint8_t> surface(r.size(), 0);
+  const std::vector<std::int64_t> mirror(r.size(), -1);
+  std::vector<Vec2> v(r.size(), Vec2::Zero()), before(r.size(), Vec2::Zero()), normal(r.size());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    normal[i] = kind[i] == Kind::Piston ? Vec2(-1.0, 0.0) : Vec2::Zero();
+    if (kind[i] == Kind::Piston)
+      v[i] = Vec2(0.02, 0.0); // from rest to 0.02 m/s in dt: a_w = 2 m/s^2 in +x
+  }
+  PpeInputs in{kind, surface, mirror, r, std::nullopt, rho, v, normal, dt, {}};
+  const std::vector<double> source(r.size(), 0.0);
+  PpeSystem at_rest, accelerating;
+  assemblePpe(g, stencil, in, source, at_rest);
+  in.previous_velocity = before;
+  assemblePpe(g, stencil, in, source, accelerating);
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (kind[i] != Kind::Piston)
+      continue;
+    double weight = 0.0, lever = 0.0; // sum w_wf, sum w_wf (x_f - x_w)
+    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k)
+      if (kind[g.neighbours.indices[k]] == Kind::Fluid) {
+        weight += g.w_ij[k];
+        lever += g.w_ij[k] * g.r_ij[k].x();
+      }
+    const auto row = at_rest.row_of[i];
+    REQUIRE(row >= 0);
+    CHECK(at_rest.b[row] == 0.0);
+    // An accelerating paddle pushes: its pressure exceeds the fluid's by rho a_w d.
+    CHECK(accelerating.b[row] == Approx(rho * 2.0 * lever / weight).epsilon(1e-12));
+    CHECK(accelerating.b[row] > 0.0);
+    ++checked;
+  }
+  CHECK(checked == 8);
 }
