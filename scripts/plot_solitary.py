@@ -184,7 +184,12 @@ def plot_crest(runs, out):
         pts = [(x, e / run.H) for x, e in zip(run.obs["crest_x"], run.obs["crest_eta"])
                if not math.isnan(x) and x > 0.5]
         line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], lw=1, label=f"{run.label} crest")
-        gmax = [(x, peak(run.obs["time"], run.obs[f"eta_x{x:g}"])[1] / run.H) for x in run.gauges]
+        end = run.obs["time"][-1]
+        gmax = []
+        for x in run.gauges:  # only gauges the crest has passed
+            tp, ep = peak(run.obs["time"], run.obs[f"eta_x{x:g}"])
+            if tp < end - 0.3:
+                gmax.append((x, ep / run.H))
         ax.plot([g[0] for g in gmax], [g[1] for g in gmax], "o", color=line.get_color(),
                 label=f"{run.label} gauge maxima")
     ax.axhline(1.0, color="k", ls="--", lw=1, label="H0")
