@@ -82,6 +82,13 @@ def peak(t, y):
     return t[best], y[best]
 
 
+def crest_passed(run, t_peak, eta_peak):
+    """Whether a gauge's maximum is the crest gone by: at least H/2, and not at the end of the
+    run (a crest still arriving, or a run that stopped before it came)."""
+    return (not math.isnan(t_peak) and eta_peak > 0.5 * run.H
+            and t_peak < run.obs["time"][-1] - 0.3)
+
+
 def linear_fit(x, y):
     n = len(x)
     mx, my = sum(x) / n, sum(y) / n
@@ -98,8 +105,7 @@ def summarise(run):
     arrivals = []
     for x in run.gauges:
         tp, ep = peak(t, run.obs[f"eta_x{x:g}"])
-        # A gauge the crest has not passed by the end of the run has no maximum yet.
-        passed = not math.isnan(tp) and tp < end - 0.3
+        passed = crest_passed(run, tp, ep)
         arrivals.append((x, tp, ep, passed))
         lines.append(f"  gauge x = {x:g} m: max eta = {ep:.5f} m = {ep / run.H:.4f} H at "
                      f"t = {tp:.3f} s" + ("" if passed else " (crest not past yet)"))
@@ -184,11 +190,10 @@ def plot_crest(runs, out):
         pts = [(x, e / run.H) for x, e in zip(run.obs["crest_x"], run.obs["crest_eta"])
                if not math.isnan(x) and x > 0.5]
         line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], lw=1, label=f"{run.label} crest")
-        end = run.obs["time"][-1]
         gmax = []
         for x in run.gauges:  # only gauges the crest has passed
             tp, ep = peak(run.obs["time"], run.obs[f"eta_x{x:g}"])
-            if tp < end - 0.3:
+            if crest_passed(run, tp, ep):
                 gmax.append((x, ep / run.H))
         ax.plot([g[0] for g in gmax], [g[1] for g in gmax], "o", color=line.get_color(),
                 label=f"{run.label} gauge maxima")
