@@ -116,12 +116,17 @@ def summarise(run):
         lines.append(f"  celerity from crest arrivals {x0:g} -> {x1:g} m: {c:.4f} m/s "
                      f"({100 * (c / run.c - 1):+.2f} % of theory)")
         lines.append(f"  retention H({x1:g})/H({x0:g}) = {e1 / e0:.4f}")
-    xs = [(tt, xc) for tt, xc in zip(t, run.obs["crest_x"])
-          if not math.isnan(xc) and ok and ok[0][0] <= xc <= ok[-1][0]]
-    if len(xs) > 10:
-        c = linear_fit([a for a, _ in xs], [b for _, b in xs])
-        lines.append(f"  celerity from the tracked crest over {xs[0][1]:.2f}-{xs[-1][1]:.2f} m: "
-                     f"{c:.4f} m/s ({100 * (c / run.c - 1):+.2f} %)")
+    # The tracked crest from the first gauge passed to the last (or to where the run ended).
+    if ok:
+        x_last = ok[-1][0] if len(ok) >= 2 else math.inf
+        track = [(tt, xc, ec) for tt, xc, ec in zip(t, run.obs["crest_x"], run.obs["crest_eta"])
+                 if not math.isnan(xc) and ok[0][0] <= xc <= x_last and tt <= end - 0.3]
+        if len(track) > 10:
+            c = linear_fit([a for a, _, _ in track], [b for _, b, _ in track])
+            (_, x0, e0), (_, x1, e1) = track[0], track[-1]
+            lines.append(f"  tracked crest {x0:.2f} -> {x1:.2f} m: celerity {c:.4f} m/s "
+                         f"({100 * (c / run.c - 1):+.2f} %), height {e0 / run.H:.4f} H -> "
+                         f"{e1 / run.H:.4f} H (ratio {e1 / e0:.4f})")
     td, wave = run.diag["time"], wave_energy(run)
     after = [(a, b) for a, b in zip(td, wave) if a >= run.paddle_end]
     theory = solitary_energy(run)
