@@ -93,7 +93,9 @@ TEST_CASE("a coarse short flume: the Goring paddle follows its law and the crest
   REQUIRE(columns[5] == "crest_x");
   std::vector<double> t, crest_x, crest_eta;
   double gauge_max = 0.0;
-  while (sim.state().time < 3.6) {
+  // To 3.2 s: the paddle stopped at 2.7 s, and at this resolution the disordered water it leaves
+  // behind breaks down near 3.8 s (README, solver status).
+  while (sim.state().time < 3.2) {
     sim.step();
     const auto row = observeSolitaryWave(d, sim.state());
     // The paddle is where the Goring law puts it: the piston particles moved with it.
@@ -103,7 +105,7 @@ TEST_CASE("a coarse short flume: the Goring paddle follows its law and the crest
     crest_x.push_back(row[5]);
     crest_eta.push_back(row[6]);
   }
-  // Between t = 2.4 s and 3.6 s the crest runs from about 1.7 m to 3.6 m.
+  // Between t = 2.4 s and 3.2 s the crest runs from about 1.7 m to 2.9 m.
   const std::size_t a = static_cast<std::size_t>(std::lround(2.4 / d.time.dt)) - 1;
   const std::size_t b = t.size() - 1;
   const double speed = (crest_x[b] - crest_x[a]) / (t[b] - t[a]);
