@@ -136,6 +136,11 @@ def summarise(run):
                      f"(solitary-wave theory {theory:.3f} J/m)")
         lines.append(f"  total-energy drift {ts:.2f} -> {te:.2f} s: {Ee - Es:+.4f} J/m = "
                      f"{100 * (Ee - Es) / Es:+.2f} % of the wave energy")
+        # The kinetic energy alone is free of the potential energy's volume drift.
+        ke = [(a, b) for a, b in zip(td, run.diag["kinetic_energy"]) if a >= run.paddle_end]
+        (_, ks), (_, kend) = ke[0], ke[-1]
+        lines.append(f"  kinetic energy {ks:.3f} -> {kend:.3f} J/m ({100 * (kend / ks - 1):+.2f} %; "
+                     f"theory {theory / 2:.3f} J/m, half the wave's)")
     return lines
 
 
