@@ -83,9 +83,9 @@ def peak(t, y):
 
 
 def crest_passed(run, t_peak, eta_peak):
-    """Whether a gauge's maximum is the crest gone by: at least H/2, and not at the end of the
+    """Whether a gauge's maximum is the crest gone by: at least H/5, and not at the end of the
     run (a crest still arriving, or a run that stopped before it came)."""
-    return (not math.isnan(t_peak) and eta_peak > 0.5 * run.H
+    return (not math.isnan(t_peak) and eta_peak > 0.2 * run.H
             and t_peak < run.obs["time"][-1] - 0.3)
 
 
