@@ -11,10 +11,13 @@ namespace isph2 {
 /// into a wall when i is closer than one spacing to a wall particle j along j's outward
 /// normal (and within half a spacing of it sideways). At rest, fluid sits one spacing from
 /// the wall layer, so only particles that have already come too close are held.
-/// `wall_normal` is per particle (outward unit normal at wall particles); returns how many
-/// vectors were changed.
+/// Pistons count as walls. `wall_normal` is per particle (outward unit normal at wall and
+/// piston particles); with `wall_velocity` (per particle) the approach is measured relative
+/// to the wall particle's velocity (a moving piston), without it relative to rest. Returns
+/// how many vectors were changed.
 std::size_t removeWallApproach(const Geometry& g, std::span<const Kind> kind,
                                std::span<const Vec2> wall_normal, double dx,
-                               std::span<Vec2> vectors);
+                               std::span<Vec2> vectors,
+                               std::span<const Vec2> wall_velocity = {});
 
 } // namespace isph2

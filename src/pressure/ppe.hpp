@@ -35,12 +35,18 @@ struct PpeInputs {
   std::span<const Vec2> position;
   std::optional<Vec2> gravity;
   double density = 1000.0;
-  /// For the wall rows' no-penetration term: the predicted velocity v* (walls: their own
-  /// velocity), the outward unit normal of each wall particle (0 elsewhere) and dt. Empty
-  /// spans switch the term off.
+  /// The predicted velocity v* (walls: their own velocity), for the no-penetration term and
+  /// a moving wall's acceleration (below).
   std::span<const Vec2> velocity;
+  /// For the wall rows' no-penetration term: the outward unit normal of each wall particle
+  /// (0 elsewhere); empty (or `velocity` empty) switches the term off.
   std::span<const Vec2> wall_normal;
   double dt = 0.0;
+  /// Velocities at the start of the step: a moving wall's (piston's) acceleration
+  /// a_w = (v_w - v_w,prev) / dt enters its row as rho (g - a_w) . (r_w - r_f) (Adami, Hu &
+  /// Adams 2012), so the fluid follows a decelerating paddle instead of parting from it.
+  /// Empty: walls at rest.
+  std::span<const Vec2> previous_velocity;
 };
 
 struct PpeSystem {

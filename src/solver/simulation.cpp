@@ -3,6 +3,7 @@
 #include "cases/scene_builder.hpp"
 #include "operators/basic_operators.hpp"
 #include "physics/momentum.hpp"
+#include "physics/piston.hpp"
 #include "physics/shifting.hpp"
 #include "physics/wall_guard.hpp"
 #include "pressure/ppe.hpp"
@@ -158,11 +159,11 @@ struct Simulation::Impl {
     in.position = next.position;
     in.gravity = def.physics.gravity;
     in.density = def.physics.density;
-    if (def.scheme.ppe.wall_approach_pressure) { // empty spans switch the term off
-      in.velocity = next.velocity;
+    in.velocity = next.velocity;
+    if (def.scheme.ppe.wall_approach_pressure) // an empty span switches the term off
       in.wall_normal = wall_normal;
-    }
     in.dt = def.time.dt;
+    in.previous_velocity = state.velocity; // a moving piston's acceleration
     return in;
   }
 
@@ -231,10 +232,10 @@ struct Simulation::Impl {
 
   /// Fluid closer than one spacing to the wall layer does not move further towards it. The
   /// PPE keeps the fluid off the walls; this catches the thin surface layers (no PPE rows)
-  /// that it leaves too weakly held.
+  /// that it leaves too weakly held. A piston is a moving wall: relative to it.
   void stopAtWalls() {
     if (def.tank)
-      removeWallApproach(geometry, next.kind, wall_normal, def.dx, next.velocity);
+      removeWallApproach(geometry, next.kind, wall_normal, def.dx, next.velocity, next.velocity);
   }
 
   /// OPS on the geometry at r* (the positions moved by dt^2 |grad p| / rho since).
@@ -344,6 +345,7 @@ struct Simulation::Impl {
   const StepDiagnostics& step() {
     next = state;
     diag = StepDiagnostics{};
+    movePiston(def.wave_maker, def.time.dt, mirror, next); // the paddle to its place at t + dt
     predictVelocity();
     advect();
     updateNeighbours(next.position);
