@@ -63,6 +63,54 @@ bool inside(const FluidBlock& b, const Vec2& lo, const Vec2& hi, double dx) {
 
 std::string blockKey(std::size_t i) { return "geometry.fluid[" + std::to_string(i) + "]"; }
 
+std::string blockText(const FluidBlock& b) {
+  return "{ origin = " + vec(b.origin) + ", size = " + vec(b.size) + " }";
+}
+
+/// More particles than any run on one machine can hold: a mistyped dx (1e-6 for 1e-2)
+/// would otherwise exhaust memory, or overflow the builder's int lattice counts.
+constexpr double kMaxParticles = 1e8;
+
+/// Particles per side as the scene builder fills a block (cells of dx, rounded).
+double cellsAlong(double length, double dx) {
+  return std::round(length / dx);
+}
+
+/// Blocks overlapping by more than the tolerance would place particles twice; blocks that
+/// only touch (one's edge on the other's) are fine.
+bool overlap(const FluidBlock& a, const FluidBlock& b, double dx) {
+  const double tol = kInsideTolerance * std::max(1.0, dx);
+  const Vec2 lo = a.origin.cwiseMax(b.origin);
+  const Vec2 hi = (a.origin + a.size).cwiseMin(b.origin + b.size);
+  return ((hi - lo).array() > tol).all();
+}
+
+/// Each block holds at least one particle, all of them together at most kMaxParticles,
+/// and no two blocks overlap.
+void validateFluidCounts(const CaseDefinition& d) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < d.fluid.size(); ++i) {
+    const FluidBlock& b = d.fluid[i];
+    const double n = cellsAlong(b.size.x(), d.dx) * cellsAlong(b.size.y(), d.dx);
+    if (!(n >= 1.0))
+      fail(blockKey(i) + ".size", vec(b.size),
+           "holds no particle at resolution.dx = " + num(d.dx) +
+               " (each side needs at least dx / 2)");
+    total += n;
+    for (std::size_t j = 0; j < i; ++j)
+      if (overlap(d.fluid[j], b, d.dx))
+        fail(blockKey(i), blockText(b),
+             "overlaps " + blockKey(j) + " = " + blockText(d.fluid[j]) +
+                 " (its particles would be placed twice)");
+  }
+  if (d.tank) // wall and dummy layers, a few per dx of wall
+    total += 8.0 * (d.tank->width + 2.0 * d.tank->height) / d.dx;
+  if (!(total <= kMaxParticles))
+    fail("resolution.dx", num(d.dx),
+         "gives about " + approx(total) + " particles, more than the limit of " +
+             approx(kMaxParticles));
+}
+
 void validateFluid(const CaseDefinition& d) {
   if (d.fluid.empty())
     fail("geometry.fluid", "[]", "needs at least one fluid block {origin, size}");
@@ -73,7 +121,7 @@ void validateFluid(const CaseDefinition& d) {
     if (!(b.size.array() > 0.0).all() || !b.size.allFinite())
       fail(blockKey(i) + ".size", vec(b.size), "both sides must be positive");
     if (d.tank && !inside(b, Vec2::Zero(), Vec2(d.tank->width, d.tank->height), d.dx))
-      fail(blockKey(i), "{ origin = " + vec(b.origin) + ", size = " + vec(b.size) + " }",
+      fail(blockKey(i), blockText(b),
            "lies outside the tank [0, " + num(d.tank->width) + "] x [0, " + num(d.tank->height) +
                "]");
   }
@@ -192,6 +240,7 @@ void CaseDefinition::validate() const {
     positive("geometry.tank.height", tank->height);
   }
   validateFluid(*this);
+  validateFluidCounts(*this);
   validatePeriodic(*this);
   validatePhysicsAndInitial(*this);
   validateTimeStep(*this);

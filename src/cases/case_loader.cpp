@@ -3,6 +3,7 @@
 // section is read strictly into structs that start from their default member initialisers.
 #include "cases/case_loader.hpp"
 
+#include "cases/case_file.hpp"
 #include "cases/toml_text.hpp"
 #include "kernels/kernels.hpp"
 
@@ -11,7 +12,6 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -442,6 +442,7 @@ std::string effectiveText(const table& root, const std::string& source, const Ca
 
 LoadedCase loadCaseText(std::string_view toml_text, const std::string& source_name,
                         const CaseOverrides& overrides) {
+  checkUtf8(toml_text, source_name);
   table root;
   try {
     root = toml::parse(toml_text, std::string_view(source_name));
@@ -479,15 +480,6 @@ LoadedCase loadCaseText(std::string_view toml_text, const std::string& source_na
     c->insert("name", d.name);
   out.effective_toml = effectiveText(root, source_name, overrides);
   return out;
-}
-
-LoadedCase loadCaseFile(const std::string& path, const CaseOverrides& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw CaseError(path + ": cannot open the case file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return loadCaseText(text.str(), path, overrides);
 }
 
 CaseDefinition loadCase(const std::string& path, const CaseOverrides& overrides) {

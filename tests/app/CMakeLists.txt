@@ -30,6 +30,30 @@ add_test(NAME app:bad_set_exit_2
          COMMAND ${check} "-DARGS=run|${cases}/hydrostatic.toml|--set|resolution.dx=-0.05|--out|${out}/bad_set"
                  -DEXPECT_CODE=2 "-DEXPECT_STDERR=hydrostatic.toml: resolution.dx = -0.05: must be positive"
                  ${script})
+# A representative subset of the bad-input table (tests/cases/test_bad_inputs.cpp) through
+# the command: both subcommands exit 2 with "file: key = value: why" (or file:line:column).
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(bad_inputs
+    "nan_dt|${data}/bad_nan_dt.toml|bad_nan_dt.toml: time.dt = nan: must be positive"
+    "overlap|${data}/bad_overlap.toml|bad_overlap.toml: geometry.fluid.1. = .*overlaps geometry.fluid.0."
+    "outside_tank|${data}/bad_outside_tank.toml|bad_outside_tank.toml: geometry.fluid.0. = .*0.9.*outside the tank"
+    "not_utf8|${data}/bad_not_utf8.toml|bad_not_utf8.toml:3:12: not UTF-8 text .byte 0xe9. in the line of key 'name'"
+    "empty|${data}/empty.toml|empty.toml: the case file is empty"
+    "truncated|${data}/truncated.toml|truncated.toml:4:13: TOML syntax error"
+    "directory|${data}|data: is a directory"
+    "missing|${data}/no_such_case.toml|no_such_case.toml: cannot open the case file")
+foreach(row IN LISTS bad_inputs)
+  string(REPLACE "|" ";" fields "${row}")
+  list(GET fields 0 label)
+  list(GET fields 1 file)
+  list(GET fields 2 regex)
+  foreach(sub run info)
+    add_test(NAME app:bad_input_${label}_${sub}_exit_2
+             COMMAND ${check} "-DARGS=${sub}|${file}|--set|time.end=0.01" -DEXPECT_CODE=2
+                     "-DEXPECT_STDERR=isph2: error: .*${regex}" ${script})
+  endforeach()
+endforeach()
+
 add_test(NAME app:bad_command_line_exit_2
          COMMAND ${check} "-DARGS=run|--until" -DEXPECT_CODE=2 ${script})
 
