@@ -28,8 +28,9 @@ using toml_text::writeTable;
 /// Accepted keys per table; "geometry.fluid[]" is an element of the fluid array.
 const std::map<std::string, std::vector<std::string>>& schema() {
   static const std::map<std::string, std::vector<std::string>> s = {
-      {"", {"case", "geometry", "resolution", "physics", "initial", "time", "scheme", "solver",
-            "output"}},
+      {"",
+       {"case", "geometry", "resolution", "physics", "initial", "time", "scheme", "solver",
+        "output"}},
       {"case", {"name", "description", "observables"}},
       {"geometry", {"tank", "fluid", "periodic", "domain"}},
       {"geometry.tank", {"width", "height"}},
@@ -40,14 +41,16 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"physics", {"density", "gravity", "viscosity", "wall"}},
       {"initial", {"velocity", "omega", "speed", "pressure"}},
       {"time", {"dt", "end", "cfl", "viscous", "gravity"}},
-      {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha",
-                  "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
-                  "min_L_condition", "min_M_rcond", "eta2_factor", "surface", "shifting"}},
+      {"scheme",
+       {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha", "pressure_gradient",
+        "gradient_kernel", "viscous_laplacian", "xsph", "min_L_condition", "min_M_rcond",
+        "eta2_factor", "surface_jump_factor", "surface_jump_min", "surface", "shifting"}},
       {"scheme.surface",
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
       {"scheme.shifting", {"enabled", "coefficient", "max_fraction"}},
-      {"solver", {"type", "tolerance", "max_iterations", "ilut_drop_tolerance",
-                  "ilut_fill_factor", "warm_start", "fail_on_no_convergence"}},
+      {"solver",
+       {"type", "tolerance", "max_iterations", "ilut_drop_tolerance", "ilut_fill_factor",
+        "warm_start", "fail_on_no_convergence"}},
       {"output", {"interval", "diagnostics_interval"}},
   };
   return s;
@@ -360,6 +363,8 @@ void readScheme(const Reader& r, const table& root, CaseDefinition& d) {
   r.read(*s, "scheme", "min_L_condition", c.geometry.min_L_condition);
   r.read(*s, "scheme", "min_M_rcond", c.sph2.min_M_rcond);
   r.read(*s, "scheme", "eta2_factor", c.sph2.eta2_factor);
+  r.read(*s, "scheme", "surface_jump_factor", c.checks.surface_jump_factor);
+  r.read(*s, "scheme", "surface_jump_min", c.checks.surface_jump_min);
   if (const table* t = r.subtable(*s, "scheme", "surface")) {
     r.readEnum(*t, "scheme.surface", "method", c.surface.method, parseSurfaceMethod);
     r.read(*t, "scheme.surface", "lambda_surface", c.surface.lambda_surface);

@@ -91,6 +91,14 @@ void XsphSettings::validate() const {
     fail("scheme.xsph", epsilon, "must be in [0, 1]");
 }
 
+void StepCheckSettings::validate() const {
+  if (!(surface_jump_factor == 0.0 ||
+        (surface_jump_factor > 1.0 && std::isfinite(surface_jump_factor))))
+    fail("scheme.surface_jump_factor", surface_jump_factor, "must be 0 (off) or above 1");
+  if (surface_jump_min < 0)
+    fail("scheme.surface_jump_min", surface_jump_min, "must be zero or positive");
+}
+
 void SchemeSettings::validate() const {
   (void)makeKernel(kernel, 1.0); // throws for an unknown name
   if (!(h_over_dx >= 1.0 && h_over_dx <= 3.0))
@@ -102,6 +110,7 @@ void SchemeSettings::validate() const {
   xsph.validate();
   geometry.validate();
   sph2.validate();
+  checks.validate();
 }
 
 SchemeSettings SchemeSettings::isph2() {

@@ -78,6 +78,18 @@ struct XsphSettings {
   void validate() const;
 };
 
+/// Thresholds of the per-step fault checks that are a matter of judgement (the time-step
+/// limits are in TimeSettings). A jump in the free-surface particle count between two steps
+/// by more than `surface_jump_factor` (up or down) and by more than `surface_jump_min`
+/// particles is a "surface collapse" (the detector or the flow broke down); a factor of 0
+/// switches the check off. Defaults: 2 and 20 particles, so small sets and the gradual
+/// growth of a splash pass.
+struct StepCheckSettings {
+  double surface_jump_factor = 2.0;
+  int surface_jump_min = 20;
+  void validate() const;
+};
+
 struct SchemeSettings {
   std::string preset = "isph2"; ///< name of the preset the settings started from
   std::string kernel = "wendland_c2";
@@ -92,6 +104,7 @@ struct SchemeSettings {
   XsphSettings xsph;
   GeometrySettings geometry;
   Sph2Settings sph2;
+  StepCheckSettings checks;
   void validate() const;
 
   /// I-SPH(2): SPH(2) PPE Laplacian, rho0/dt div v* with the near-surface divergence,

@@ -267,7 +267,7 @@ struct Simulation::Impl {
     diag.potential_energy = e.potential;
     diag.total_energy = e.kinetic + e.potential;
     diag.max_speed = e.max_speed;
-    checkStep(def, next, diag, e);
+    checkStep(def, next, diag, e, previousSurfaceCount(state));
   }
 
   // --- helpers ----------------------------------------------------------------------------

@@ -1,5 +1,7 @@
 #include "solver/step_checks.hpp"
 
+#include "particles/fields.hpp"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -43,10 +45,31 @@ namespace {
   throw NumericalFailure(check, d.step, d.time, i, r, detail);
 }
 
+/// The first non-finite value of any per-particle field (every field, not only the ones a
+/// step integrates: a NaN in density or det_L poisons the next step as surely).
 void checkFinite(const ParticleSet& p, const StepDiagnostics& d) {
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.position[i].allFinite() || !p.velocity[i].allFinite() || !std::isfinite(p.pressure[i]))
-      fail("NaN", d, p, static_cast<std::int64_t>(i), "non-finite position, velocity or pressure");
+  auto scalar = [&](const std::vector<double>& f, const char* name) {
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (!std::isfinite(f[i]))
+        fail("NaN", d, p, static_cast<std::int64_t>(i),
+             std::string("non-finite ") + name + " (" + std::to_string(f[i]) + ")");
+  };
+  auto vector = [&](const std::vector<Vec2>& f, const char* name) {
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (!f[i].allFinite())
+        fail("NaN", d, p, static_cast<std::int64_t>(i),
+             std::string("non-finite ") + name + " (" + std::to_string(f[i].x()) + ", " +
+                 std::to_string(f[i].y()) + ")");
+  };
+  vector(p.position, field::position);
+  vector(p.velocity, field::velocity);
+  scalar(p.pressure, field::pressure);
+  scalar(p.density, field::density);
+  scalar(p.volume, field::volume);
+  scalar(p.mass, field::mass);
+  scalar(p.det_L, field::det_L);
+  scalar(p.lambda_min, field::lambda_min);
+  vector(p.surface_normal, field::surface_normal);
 }
 
 void checkPlace(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d) {
@@ -59,10 +82,33 @@ void checkPlace(const CaseDefinition& def, const ParticleSet& p, const StepDiagn
                        (r.array() > def.domain_hi.array()).any()))
       fail("left domain", d, p, static_cast<std::int64_t>(i), "fluid particle left the domain");
     // Behind the centre line of the wall layer: through the wall, not merely close to it.
+    // Above the wall tops fluid may leave sideways (a splash over the wall): it is not in a
+    // wall, and the domain check catches it further out.
     const double half = 0.5 * def.dx;
-    if (def.tank && (r.x() < -half || r.x() > def.tank->width + half || r.y() < -half))
+    if (def.tank && (r.y() < -half || ((r.x() < -half || r.x() > def.tank->width + half) &&
+                                       r.y() < def.tank->height)))
       fail("through wall", d, p, static_cast<std::int64_t>(i),
            "fluid particle passed through a tank wall");
+  }
+}
+
+/// A jump by more than the factor and by more than the minimum: either alone is ordinary
+/// (a small set doubles with a few particles; a large one gains many as a jet forms).
+void checkSurfaceCount(const CaseDefinition& def, const StepDiagnostics& d, const ParticleSet& p,
+                       std::optional<std::size_t> previous) {
+  const StepCheckSettings& c = def.scheme.checks;
+  if (!previous || c.surface_jump_factor <= 0.0)
+    return;
+  const double before = static_cast<double>(*previous);
+  const double now = static_cast<double>(d.surface_particles);
+  const bool big = std::abs(now - before) > static_cast<double>(c.surface_jump_min);
+  const bool sudden = now > c.surface_jump_factor * before || before > c.surface_jump_factor * now;
+  if (big && sudden) {
+    std::ostringstream m;
+    m << "free-surface particles went from " << *previous << " to " << d.surface_particles
+      << " in one step (limits: a factor of " << c.surface_jump_factor << " and more than "
+      << c.surface_jump_min << " particles, scheme.surface_jump_factor / surface_jump_min)";
+    fail("surface collapse", d, p, -1, m.str());
   }
 }
 
@@ -87,12 +133,22 @@ void checkDt(const CaseDefinition& def, const ParticleSet& p, const StepDiagnost
 } // namespace
 
 void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d,
-               const Energies& e) {
+               const Energies& e, std::optional<std::size_t> previous_surface_particles) {
   // A broken time-step limit is the cause of what follows from it (a particle flung through
   // a wall), so it is reported first.
   checkFinite(p, d);
   checkDt(def, p, d, e);
   checkPlace(def, p, d);
+  checkSurfaceCount(def, d, p, previous_surface_particles);
+}
+
+std::optional<std::size_t> previousSurfaceCount(const ParticleSet& state) {
+  if (state.step == 0)
+    return std::nullopt;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < state.size(); ++i)
+    n += state.free_surface[i] != 0 && state.kind[i] == Kind::Fluid;
+  return n;
 }
 
 std::vector<std::string> diagnosticsColumns() {

@@ -18,12 +18,25 @@ struct Energies {
 
 Energies energies(const ParticleSet& p, const std::optional<Vec2>& gravity);
 
-/// Throws NumericalFailure for: a non-finite field ("NaN"), a fluid particle outside the
-/// domain ("left domain") or behind a tank wall ("through wall"), dt above the CFL, viscous
-/// or gravity limit ("CFL", "viscous", "gravity"). `d` gives step, time and max speed.
-/// `e` is energies(p, ...) of the same state (its max speed and fastest particle).
+/// Throws NumericalFailure, naming step, time, particle (when one is to blame), its position
+/// and the check, for:
+///  - "NaN": a non-finite value in any per-particle field (the field is named);
+///  - "viscous", "gravity", "CFL": dt above a time-step limit (CFL names the fastest particle);
+///  - "left domain": a fluid particle outside [domain_lo, domain_hi];
+///  - "through wall": with a tank, a fluid particle beyond the centre line of a wall layer
+///    (x < -dx/2 or x > width + dx/2 below the wall tops, or y < -dx/2);
+///  - "surface collapse": the free-surface count jumped by more than
+///    scheme.checks.surface_jump_factor and by more than surface_jump_min particles since
+///    `previous_surface_particles` (the count of the step before; nullopt: no check).
+/// `d` gives step and time, `e` is energies(p, ...) of the same state (its max speed and
+/// fastest particle). The caller keeps the last good state; nothing here changes p.
 void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d,
-               const Energies& e);
+               const Energies& e,
+               std::optional<std::size_t> previous_surface_particles = std::nullopt);
+
+/// The free-surface count of a state that a step starts from, for checkStep; nullopt for
+/// the initial state (step 0), whose flags come from no detection.
+std::optional<std::size_t> previousSurfaceCount(const ParticleSet& state);
 
 /// The time-step limits of a case for a given maximum speed: cfl h / v, viscous h^2 / nu,
 /// gravity sqrt(h / |g|) (infinite where the physics is absent).

@@ -7,6 +7,7 @@ add_executable(isph2_core_tests
   test_free_surface.cpp
   test_fallbacks.cpp
   test_solver.cpp
+  test_step_checks.cpp
 )
 target_link_libraries(isph2_core_tests PRIVATE isph2_core Catch2::Catch2)
 isph2_set_warnings(isph2_core_tests)
