@@ -26,6 +26,7 @@ add_library(isph2_core STATIC
   cases/case_definition.cpp
   cases/case_loader.cpp
   cases/case_file.cpp
+  cases/case_diff.cpp
 )
 add_library(ISPH2::core ALIAS isph2_core)
 target_include_directories(isph2_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,6 +6,8 @@ add_executable(isph2
   run_command.cpp
   info_command.cpp
   progress.cpp
+  run_outputs.cpp
+  restart.cpp
 )
 target_link_libraries(isph2 PRIVATE isph2_core isph2_io CLI11::CLI11)
 target_compile_definitions(isph2 PRIVATE ISPH2_VERSION="${PROJECT_VERSION}")

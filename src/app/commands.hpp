@@ -15,6 +15,7 @@ inline constexpr int other_error = 1; ///< I/O and anything unexpected
 inline constexpr int bad_input = 2;   ///< case file, overrides, command line
 inline constexpr int numerical_failure = 3;
 inline constexpr int interrupted = 130; ///< SIGINT, after the state was written
+inline constexpr int terminated = 143;  ///< SIGTERM (128 + 15), after the state was written
 } // namespace exitcode
 
 /// The case file and the command-line changes to it, shared by run and info.
@@ -23,9 +24,16 @@ struct CaseArguments {
   CaseOverrides overrides;
 };
 
+/// Options of isph2 run besides the case.
+struct RunOptions {
+  std::string out_dir; ///< empty: out/<case name>, or the checkpoint's directory on a restart
+  std::string restart; ///< checkpoint to continue from; empty: a fresh run
+  bool force = false;  ///< restart even when the case differs from the checkpoint's
+};
+
 /// isph2 run: simulate and write DIR/{case.toml, diagnostics.csv, observables.csv,
-/// particles.h5}. out_dir empty: out/<case name>.
-int runCommand(const CaseArguments& args, const std::string& out_dir);
+/// particles.h5, checkpoint.h5}; with options.restart, continue from a checkpoint.
+int runCommand(const CaseArguments& args, const RunOptions& options);
 
 /// isph2 info: particle counts, dt and its limits, neighbours and memory estimates.
 int infoCommand(const CaseArguments& args);

@@ -14,7 +14,8 @@ namespace {
 const char* const kExitCodes =
     "Exit codes: 0 success; 2 bad input (case file, --set, --scheme, command line);\n"
     "3 numerical failure (NaN, CFL/viscous/gravity limit, particle left the domain, PPE\n"
-    "not converged: the last good state is written); 130 interrupted (state written).";
+    "not converged: the last good state is written); 130 interrupted by SIGINT, 143 by\n"
+    "SIGTERM (the state and a checkpoint are written).";
 
 /// The options run and info share: the case file and its overrides.
 void addCaseOptions(CLI::App& cmd, CaseArguments& args, std::optional<std::string>& scheme) {
@@ -43,13 +44,21 @@ int main(int argc, char** argv) {
   CaseArguments run_args, info_args;
   std::optional<std::string> run_scheme, info_scheme;
   std::optional<double> until;
-  std::string out_dir;
+  RunOptions run_options;
   CLI::App* run = app.add_subcommand("run", "Simulate a case and write its outputs");
   addCaseOptions(*run, run_args, run_scheme);
   run->add_option("--until", until, "Stop at this simulated time [s] (replaces time.end)");
-  run->add_option("--out", out_dir,
-                  "Output directory (default out/<case name>); gets case.toml (the case as "
-                  "run), diagnostics.csv, observables.csv, particles.h5 (H5Part)");
+  run->add_option("--out", run_options.out_dir,
+                  "Output directory (default out/<case name>, or the checkpoint's directory "
+                  "with --restart); gets case.toml (the case as run), diagnostics.csv, "
+                  "observables.csv, particles.h5 (H5Part) and checkpoint.h5 (written at the "
+                  "start, every output.checkpoint_interval simulated seconds, and at exit)");
+  run->add_option("--restart", run_options.restart,
+                  "Continue from a checkpoint (DIR/checkpoint.h5): the state, step and time "
+                  "are the checkpoint's, the outputs in the output directory are cut back to it "
+                  "and continued. Refused when the case differs (except time.end, [output])");
+  run->add_flag("--force", run_options.force,
+                "With --restart: continue even when the case differs from the checkpoint's");
   run->footer(kExitCodes);
   CLI::App* info = app.add_subcommand(
       "info", "Describe a case without running it: particle counts per kind, dt and its "
@@ -67,7 +76,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) {
       run_args.overrides.scheme_preset = run_scheme;
       run_args.overrides.until = until;
-      return runCommand(run_args, out_dir);
+      return runCommand(run_args, run_options);
     }
     info_args.overrides.scheme_preset = info_scheme;
     return infoCommand(info_args);

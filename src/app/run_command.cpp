@@ -1,11 +1,12 @@
-// isph2 run, as named phases: load the case, prepare the output directory, build the
-// simulation, run the loop (writing outputs as they fall due), finish.
+// isph2 run, as named phases: load the case, start fresh or from a checkpoint, open (or
+// continue) the outputs, run the loop (writing outputs and checkpoints as they fall due,
+// stopping at SIGINT/SIGTERM between steps), finish with a checkpoint.
 #include "app/commands.hpp"
 #include "app/progress.hpp"
+#include "app/restart.hpp"
+#include "app/run_outputs.hpp"
 
 #include "cases/scene_builder.hpp"
-#include "io/csv_writer.hpp"
-#include "io/h5part_writer.hpp"
 #include "solver/observables.hpp"
 #include "solver/simulation.hpp"
 
@@ -15,30 +16,50 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 namespace isph2::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-volatile std::sig_atomic_t g_interrupted = 0;
+/// The signal that asked the run to stop (0: none). The handler only sets it: the loop
+/// checks it between steps and does the I/O (a checkpoint) outside the handler.
+volatile std::sig_atomic_t g_stop_signal = 0;
 
-extern "C" void onSigint(int) {
-  g_interrupted = 1;
-  std::signal(SIGINT, SIG_DFL); // a second Ctrl-C ends the process at once
+extern "C" void onStopSignal(int signal) {
+  g_stop_signal = signal;
+  std::signal(signal, SIG_DFL); // a second Ctrl-C (or SIGTERM) ends the process at once
 }
 
+/// Installs the handlers for its lifetime.
+class StopSignals {
+public:
+  StopSignals() {
+    g_stop_signal = 0;
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+};
+
 /// Output falls due on a grid of simulated times k * interval (0: every step). The half-step
-/// tolerance absorbs round-off in the accumulated time.
+/// tolerance absorbs round-off in the accumulated time. The grid point at or before the
+/// start time counts as written (the initial state, or the checkpoint's on a restart).
 class Schedule {
 public:
-  Schedule(double interval, double dt) : interval_(interval), tolerance_(0.5 * dt) {}
+  Schedule(double interval, double dt, double start)
+      : interval_(interval), tolerance_(0.5 * dt), last_(index(start)) {}
   bool due(double time) {
     if (interval_ <= 0)
       return true;
-    const auto k = static_cast<std::int64_t>(std::floor((time + tolerance_) / interval_));
+    const std::int64_t k = index(time);
     if (k <= last_)
       return false;
     last_ = k;
@@ -46,43 +67,41 @@ public:
   }
 
 private:
+  std::int64_t index(double time) const {
+    return interval_ > 0 ? static_cast<std::int64_t>(std::floor((time + tolerance_) / interval_))
+                         : 0;
+  }
   double interval_, tolerance_;
-  std::int64_t last_ = 0; // k = 0 is the initial state, written before the loop
+  std::int64_t last_;
 };
 
-/// The four output files of a run.
-struct Outputs {
-  fs::path dir;
-  H5PartWriter particles;
-  CsvWriter diagnostics, observables;
-  std::int64_t last_particle_step = -1;
-
-  void writeParticles(const ParticleSet& state) {
-    if (state.step == last_particle_step)
-      return; // already there (an output step that is also the last one)
-    particles.writeStep(state);
-    last_particle_step = state.step;
-  }
-  void close() {
-    particles.close();
-    diagnostics.close();
-    observables.close();
-  }
+/// How the run begins: the initial particles, or a checkpoint's state.
+struct Start {
+  std::optional<Checkpoint> checkpoint;
+  fs::path out_dir;
 };
 
-Outputs openOutputs(const LoadedCase& c, const std::string& out_dir) {
-  Outputs out;
-  out.dir = out_dir.empty() ? fs::path("out") / c.definition.name : fs::path(out_dir);
-  fs::create_directories(out.dir);
-  std::ofstream toml(out.dir / "case.toml");
-  toml << c.effective_toml;
-  if (!toml)
-    throw std::runtime_error((out.dir / "case.toml").string() + ": cannot write");
-  out.particles.open((out.dir / "particles.h5").string());
-  out.diagnostics.open((out.dir / "diagnostics.csv").string(), diagnosticsColumns());
-  out.observables.open((out.dir / "observables.csv").string(),
-                       observableColumns(c.definition.observables));
-  return out;
+Start chooseStart(const LoadedCase& c, const RunOptions& options) {
+  Start s;
+  if (options.restart.empty()) {
+    s.out_dir =
+        options.out_dir.empty() ? fs::path("out") / c.definition.name : fs::path(options.out_dir);
+    return s;
+  }
+  s.checkpoint = checkpointForRestart(options.restart, c, options.force);
+  // By default a restart continues the outputs next to its checkpoint.
+  s.out_dir =
+      options.out_dir.empty() ? fs::path(options.restart).parent_path() : fs::path(options.out_dir);
+  if (s.out_dir.empty())
+    s.out_dir = ".";
+  return s;
+}
+
+Simulation makeSimulation(const LoadedCase& c, Start& start) {
+  if (!start.checkpoint)
+    return Simulation(c.definition, buildParticles(c.definition));
+  return Simulation(c.definition, std::move(start.checkpoint->state),
+                    start.checkpoint->reference_density);
 }
 
 void reportFailure(const NumericalFailure& f, const Simulation& sim, Outputs& out) {
@@ -90,23 +109,33 @@ void reportFailure(const NumericalFailure& f, const Simulation& sim, Outputs& ou
   const ParticleSet& good = sim.state();
   out.writeParticles(good);
   std::cerr << "isph2: the last good state (step " << good.step << ", t = " << good.time
-            << " s) is in " << (out.dir / "particles.h5").string() << "\n";
+            << " s) is in " << (out.dir / "particles.h5").string() << " and "
+            << out.checkpointPath().string() << "\n";
 }
 
-/// Steps until end_time or SIGINT; returns the exit code.
+int stopCode(int signal) {
+  return signal == SIGTERM ? exitcode::terminated : exitcode::interrupted;
+}
+
+/// Steps until end_time, a numerical failure or a stop signal; returns the exit code.
 int runLoop(Simulation& sim, Outputs& out) {
   const CaseDefinition& def = sim.definition();
-  const double end = def.time.end_time;
-  Schedule particle_schedule(def.output.interval, def.time.dt);
-  Schedule diagnostics_schedule(def.output.diagnostics_interval, def.time.dt);
-  Progress progress(sim.state().time, end, isatty(fileno(stderr)) != 0);
+  const double end = def.time.end_time, start = sim.state().time;
+  Schedule particle_schedule(def.output.interval, def.time.dt, start);
+  Schedule diagnostics_schedule(def.output.diagnostics_interval, def.time.dt, start);
+  std::optional<Schedule> checkpoint_schedule;
+  if (def.output.checkpoint_interval > 0)
+    checkpoint_schedule.emplace(def.output.checkpoint_interval, def.time.dt, start);
+  Progress progress(start, end, isatty(fileno(stderr)) != 0);
   while (sim.state().time < end - 0.5 * def.time.dt) {
-    if (g_interrupted) {
+    if (const int signal = g_stop_signal) {
       progress.finish(sim.state().time, sim.state().step);
       out.writeParticles(sim.state());
-      std::cerr << "isph2: interrupted; the state at step " << sim.state().step << ", t = "
-                << sim.state().time << " s is in " << (out.dir / "particles.h5").string() << "\n";
-      return exitcode::interrupted;
+      std::cerr << "isph2: " << (signal == SIGTERM ? "terminated" : "interrupted")
+                << "; the state at step " << sim.state().step << ", t = " << sim.state().time
+                << " s is in " << (out.dir / "particles.h5").string() << " and "
+                << out.checkpointPath().string() << "\n";
+      return stopCode(signal);
     }
     try {
       sim.step();
@@ -122,6 +151,8 @@ int runLoop(Simulation& sim, Outputs& out) {
     }
     if (particle_schedule.due(state.time))
       out.writeParticles(state);
+    if (checkpoint_schedule && checkpoint_schedule->due(state.time))
+      out.writeCheckpoint(sim);
     progress.update(state.time, state.step);
   }
   progress.finish(sim.state().time, sim.state().step);
@@ -130,25 +161,33 @@ int runLoop(Simulation& sim, Outputs& out) {
 
 } // namespace
 
-int runCommand(const CaseArguments& args, const std::string& out_dir) {
+int runCommand(const CaseArguments& args, const RunOptions& options) {
   const LoadedCase c = loadCaseFile(args.case_path, args.overrides);
-  ParticleSet initial = buildParticles(c.definition);
-  Simulation sim(c.definition, std::move(initial));
-  Outputs out = openOutputs(c, out_dir);
+  Start start = chooseStart(c, options);
+  const bool restarted = start.checkpoint.has_value();
+  Simulation sim = makeSimulation(c, start);
+  Outputs out = restarted ? openContinuedOutputs(c, start.out_dir, sim.state())
+                          : openFreshOutputs(c, start.out_dir.string());
   std::cerr << "isph2: " << c.definition.name << " (" << c.definition.scheme.preset << "), "
-            << sim.state().size() << " particles, dt = " << c.definition.time.dt
-            << " s, to t = " << c.definition.time.end_time << " s -> " << out.dir.string()
-            << "\n";
-  out.writeParticles(sim.state());
-  out.observables.writeRow(observe(c.definition, sim.state()));
+            << sim.state().size() << " particles, dt = " << c.definition.time.dt << " s, "
+            << (restarted
+                    ? "from the checkpoint at t = " + std::to_string(sim.state().time) + " s, "
+                    : std::string())
+            << "to t = " << c.definition.time.end_time << " s -> " << out.dir.string() << "\n";
+  if (!restarted) {
+    out.writeParticles(sim.state());
+    out.observables.writeRow(observe(c.definition, sim.state()));
+    out.writeCheckpoint(sim); // from now on a checkpoint exists, whenever the run dies
+  }
 
-  g_interrupted = 0;
-  std::signal(SIGINT, onSigint);
-  const int code = runLoop(sim, out);
-  std::signal(SIGINT, SIG_DFL);
-
+  int code = exitcode::success;
+  {
+    const StopSignals signals;
+    code = runLoop(sim, out);
+  }
   if (code == exitcode::success)
     out.writeParticles(sim.state()); // the final state, unless it was an output step
+  out.writeCheckpoint(sim);          // at exit, also after a failure: the last good state
   out.close();
   return code;
 }

@@ -220,6 +220,7 @@ void validateDomainAndOutput(const CaseDefinition& d) {
            "lies outside geometry.domain " + vec(d.domain_lo) + " - " + vec(d.domain_hi));
   positive("output.interval", d.output.interval);
   nonNegative("output.diagnostics_interval", d.output.diagnostics_interval);
+  nonNegative("output.checkpoint_interval", d.output.checkpoint_interval);
 }
 
 /// Wraps the scheme's own validate() so its message says which part of the case it is.

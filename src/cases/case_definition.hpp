@@ -40,6 +40,10 @@ struct InitialConditions {
 struct OutputSettings {
   double interval = 0.01; ///< simulated seconds between particle outputs
   double diagnostics_interval = 0.0; ///< 0: every step
+  /// Simulated seconds between checkpoints (isph2 run also writes one at the start and at
+  /// exit); 0: only those. 0.1 s is 100-1,000 steps of the paper's cases: little work is lost
+  /// and a checkpoint (one particle frame) costs far less than the steps between.
+  double checkpoint_interval = 0.1;
 };
 
 struct CaseDefinition {

@@ -51,7 +51,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"solver",
        {"type", "tolerance", "max_iterations", "ilut_drop_tolerance", "ilut_fill_factor",
         "warm_start", "fail_on_no_convergence"}},
-      {"output", {"interval", "diagnostics_interval"}},
+      {"output", {"interval", "diagnostics_interval", "checkpoint_interval"}},
   };
   return s;
 }
@@ -423,6 +423,7 @@ void readTimeAndOutput(const Reader& r, const table& root, CaseDefinition& d) {
   if (const table* t = r.subtable(root, "", "output")) {
     r.read(*t, "output", "interval", d.output.interval);
     r.read(*t, "output", "diagnostics_interval", d.output.diagnostics_interval);
+    r.read(*t, "output", "checkpoint_interval", d.output.checkpoint_interval);
   }
 }
 

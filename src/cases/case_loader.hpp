@@ -21,7 +21,7 @@
 //   [scheme.shifting] enabled, coefficient, max_fraction
 //   [solver]      type = bicgstab_ilut|bicgstab_diagonal|umfpack, tolerance, max_iterations,
 //                 ilut_drop_tolerance, ilut_fill_factor, warm_start, fail_on_no_convergence
-//   [output]      interval, diagnostics_interval
+//   [output]      interval, diagnostics_interval, checkpoint_interval
 #pragma once
 
 #include "cases/case_definition.hpp"

@@ -44,6 +44,8 @@ add_library(isph2_io STATIC
   h5part_reader.cpp
   csv_writer.cpp
   csv_reader.cpp
+  checkpoint.cpp
+  output_continuation.cpp
 )
 add_library(ISPH2::io ALIAS isph2_io)
 # Headers are included as "io/...", from the src/ directory that isph2_core already exports.

@@ -82,6 +82,20 @@ void CsvWriter::open(const std::string& path, std::vector<std::string> columns) 
   writeLine(header);
 }
 
+void CsvWriter::openAppend(const std::string& path, std::vector<std::string> columns) {
+  close();
+  checkColumns(path, columns);
+  errno = 0;
+  std::FILE* file = std::fopen(path.c_str(), "a");
+  if (file == nullptr)
+    throw std::runtime_error("CsvWriter: cannot open '" + path +
+                             "' for appending: " + systemError(errno));
+  file_ = file;
+  path_ = path;
+  columns_ = std::move(columns);
+  rows_ = 0;
+}
+
 void CsvWriter::writeRow(std::span<const double> values) {
   if (file_ == nullptr)
     throw std::runtime_error("CsvWriter::writeRow: no file is open (last file: '" + path_ + "')");

@@ -27,6 +27,9 @@ public:
   /// with a comma, quote or line break), std::runtime_error naming the file when it cannot
   /// be opened or written.
   void open(const std::string& path, std::vector<std::string> columns);
+  /// Opens an existing file written with the same columns for appending rows (no header is
+  /// written; see truncateCsvAfter in io/output_continuation.hpp). Throws like open().
+  void openAppend(const std::string& path, std::vector<std::string> columns);
   /// Writes one row; values.size() must equal columns().size() (else std::invalid_argument).
   /// Each value is written in the shortest form that reads back to the same double
   /// (nan, inf and -inf as such). Flushes. Throws std::runtime_error naming the file.

@@ -74,3 +74,26 @@ add_test(NAME app:numerical_failure_exit_3
                  -DEXPECT_CODE=3 -DOUT_DIR=${out}/failure
                  "-DEXPECT_STDERR=numerical failure \\(CFL\\) at step 1.*particle.*last good state"
                  "-DEXPECT_FILES=case.toml|particles.h5" ${script})
+
+# ---- checkpoints and restart -------------------------------------------------------------
+add_executable(isph2_checkpoint_tool checkpoint_tool.cpp)
+target_link_libraries(isph2_checkpoint_tool PRIVATE isph2_io)
+isph2_set_warnings(isph2_checkpoint_tool)
+
+# Restart bit-identity (both schemes), SIGKILL during checkpoint writes, SIGTERM/SIGINT, and
+# changed-case refusal: tests/app/restart_test.py on the Martin & Moyce case at dx = 2 cm
+# (638 particles, seconds per test).
+set(restart_test /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py
+    $<TARGET_FILE:isph2> $<TARGET_FILE:isph2_checkpoint_tool> ${cases}/dam_break_mm2.toml)
+add_test(NAME app:restart_bit_identical_isph2
+         COMMAND ${restart_test} ${out}/restart_isph2 identity --scheme isph2)
+add_test(NAME app:restart_bit_identical_conventional
+         COMMAND ${restart_test} ${out}/restart_conventional identity --scheme conventional)
+add_test(NAME app:checkpoint_survives_sigkill COMMAND ${restart_test} ${out}/restart_kill sigkill)
+add_test(NAME app:sigterm_sigint_write_checkpoint
+         COMMAND ${restart_test} ${out}/restart_signals signals)
+add_test(NAME app:restart_changed_case_refused
+         COMMAND ${restart_test} ${out}/restart_changed changed)
+set_tests_properties(app:restart_bit_identical_isph2 app:restart_bit_identical_conventional
+                     app:checkpoint_survives_sigkill app:sigterm_sigint_write_checkpoint
+                     app:restart_changed_case_refused PROPERTIES TIMEOUT 300)
