@@ -200,6 +200,11 @@ void validatePhysicsAndInitial(const CaseDefinition& d) {
   if (!std::isfinite(d.initial.omega))
     fail("initial.omega", num(d.initial.omega), "must be finite");
   nonNegative("initial.speed", d.initial.speed);
+  // Half a spacing would let neighbours swap places or coincide.
+  if (!(d.initial.disorder >= 0.0 && d.initial.disorder < 0.5))
+    fail("initial.disorder", num(d.initial.disorder), "must be in [0, 0.5) (a fraction of dx)");
+  if (d.initial.seed < 0)
+    fail("initial.seed", std::to_string(d.initial.seed), "must be zero or positive");
   const bool tg = d.initial.velocity == InitialVelocity::TaylorGreen ||
                   d.initial.pressure == InitialPressure::TaylorGreen;
   if (tg && !(d.periodic.x && d.periodic.y))

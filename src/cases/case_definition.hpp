@@ -35,6 +35,11 @@ struct InitialConditions {
   InitialPressure pressure = InitialPressure::Zero;
   double omega = 0.0;  ///< rigid rotation [rad/s], about the centroid of the fluid
   double speed = 0.0;  ///< Taylor-Green velocity amplitude U [m/s]
+  /// Fluid particles start off the lattice by up to +-disorder dx in x and y (uniform,
+  /// independent), drawn from a generator seeded with `seed`: the same case gives the same
+  /// particles. Walls stay on their lattice. 0: a perfect lattice.
+  double disorder = 0.0;
+  int seed = 1;
 };
 
 struct OutputSettings {

@@ -39,7 +39,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"geometry.domain", {"lo", "hi"}},
       {"resolution", {"dx", "h_over_dx", "kernel"}},
       {"physics", {"density", "gravity", "viscosity", "wall"}},
-      {"initial", {"velocity", "omega", "speed", "pressure"}},
+      {"initial", {"velocity", "omega", "speed", "pressure", "disorder", "seed"}},
       {"time", {"dt", "end", "cfl", "viscous", "gravity"}},
       {"scheme",
        {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha", "pressure_gradient",
@@ -409,6 +409,8 @@ void readPhysicsAndInitial(const Reader& r, const table& root, CaseDefinition& d
     r.read(*t, "initial", "omega", d.initial.omega);
     r.read(*t, "initial", "speed", d.initial.speed);
     r.readEnum(*t, "initial", "pressure", d.initial.pressure, parseInitialPressure);
+    r.read(*t, "initial", "disorder", d.initial.disorder);
+    r.read(*t, "initial", "seed", d.initial.seed);
   }
 }
 

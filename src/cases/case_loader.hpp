@@ -10,7 +10,8 @@
 //   [resolution]  dx (required), h_over_dx, kernel
 //   [physics]     density, gravity = [gx, gy], viscosity, wall = no_slip|free_slip
 //   [initial]     velocity = rest|rigid_rotation|taylor_green, omega, speed,
-//                 pressure = zero|hydrostatic|rotating_square_series|taylor_green
+//                 pressure = zero|hydrostatic|rotating_square_series|taylor_green,
+//                 disorder (fraction of dx, [0, 0.5)), seed (integer >= 0)
 //   [time]        dt, end, cfl, viscous, gravity
 //   [scheme]      preset = isph2|conventional, then overrides of the preset:
 //                 ppe_laplacian, divergence, near_surface_det, alpha, pressure_gradient,

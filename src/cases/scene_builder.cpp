@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -27,13 +28,25 @@ namespace {
 
 int cellsIn(double length, double dx) { return static_cast<int>(std::lround(length / dx)); }
 
+/// Uniform in [-1, 1) from the top 53 bits of a 64-bit Mersenne twister: unlike
+/// std::uniform_real_distribution, the same on every standard library.
+double symmetricUnit(std::mt19937_64& rng) {
+  return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0;
+}
+
 void addFluidBlocks(const CaseDefinition& def, ParticleSet& p) {
   const double rho = def.physics.density, m = rho * def.dx * def.dx;
+  const double amplitude = def.initial.disorder * def.dx;
+  std::mt19937_64 rng(static_cast<std::uint64_t>(def.initial.seed));
   for (const FluidBlock& b : def.fluid) {
     const int nx = cellsIn(b.size.x(), def.dx), ny = cellsIn(b.size.y(), def.dx);
     for (int i = 0; i < nx; ++i)
-      for (int j = 0; j < ny; ++j)
-        p.add(b.origin + def.dx * Vec2(i + 0.5, j + 0.5), Kind::Fluid, m, rho);
+      for (int j = 0; j < ny; ++j) {
+        Vec2 r = b.origin + def.dx * Vec2(i + 0.5, j + 0.5);
+        if (amplitude > 0.0) // no draw at all for a lattice: old cases stay bit for bit
+          r = def.periodic.wrap(r + amplitude * Vec2(symmetricUnit(rng), symmetricUnit(rng)));
+        p.add(r, Kind::Fluid, m, rho);
+      }
   }
 }
 

@@ -5,6 +5,7 @@ add_executable(isph2_cases_tests
   test_case_files.cpp
   test_bad_inputs.cpp
   test_overrides.cpp
+  test_disorder.cpp
 )
 target_link_libraries(isph2_cases_tests PRIVATE isph2_core Catch2::Catch2)
 target_compile_definitions(isph2_cases_tests PRIVATE
