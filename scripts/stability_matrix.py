@@ -118,7 +118,7 @@ def run_cell(isph2, case, scheme, sets, end, timeout, workdir):
     if p.returncode == 2:
         why = p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ""
         why = why.split(": ", 3)[-1] if why else ""
-        return "rejected (%s)" % why.replace("|", "/")
+        return "rejected (%s)" % why.replace("|", "\\|")
     return "exit %d" % p.returncode
 
 

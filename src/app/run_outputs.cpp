@@ -84,20 +84,22 @@ Outputs openContinuedOutputs(const LoadedCase& c, const fs::path& dir, const Par
   writeCaseToml(out.dir, c.effective_toml);
   const ParticleSet& s = from;
   const fs::path particles = dir / "particles.h5";
-  bool continued = false;
+  std::int64_t last_frame = -1;
   if (fs::exists(particles)) {
     try {
-      continued = truncateH5PartAfter(particles.string(), s.step) > 0;
+      last_frame = truncateH5PartAfter(particles.string(), s.step);
       out.particles.open(particles.string(), H5PartOpenMode::Append);
     } catch (const std::runtime_error& e) {
       setAside(particles, e);
-      continued = false;
+      last_frame = -1;
     }
   }
   if (!out.particles.isOpen())
     out.particles.open(particles.string());
-  if (!continued) // a new series starts with the state it continues from
+  if (last_frame < 0) // a new series starts with the state it continues from
     out.writeParticles(s);
+  else
+    out.last_particle_step = last_frame; // the frame the first run stopped at is not doubled
   continueCsv(out.diagnostics, dir / "diagnostics.csv", diagnosticsColumns(),
               static_cast<double>(s.step));
   // Observables are keyed by time; half a step absorbs round-off in the accumulated time.

@@ -13,12 +13,13 @@
 
 namespace isph2 {
 
-std::size_t truncateH5PartAfter(const std::string& path, std::int64_t last_step) {
+std::int64_t truncateH5PartAfter(const std::string& path, std::int64_t last_step) {
   h5::QuietErrors quiet;
   const h5::Where where{path, {}};
   h5::Handle file =
       h5::check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, where, "H5Fopen");
   std::size_t count = h5::countStepGroups(file.get(), where);
+  std::int64_t last_left = -1;
   while (count > 0) {
     const std::string name = h5part::stepGroupName(count - 1);
     const h5::Where here{path, "/" + name};
@@ -32,14 +33,16 @@ std::size_t truncateH5PartAfter(const std::string& path, std::int64_t last_step)
           h5::check(H5Gopen2(file.get(), name.c_str(), H5P_DEFAULT), H5Gclose, here, "H5Gopen2");
       h5::readAttribute(group.get(), field::step, H5T_NATIVE_INT64, &step, here);
     }
-    if (step <= last_step)
+    if (step <= last_step) {
+      last_left = step;
       break;
+    }
     h5::check(H5Ldelete(file.get(), name.c_str(), H5P_DEFAULT), here, "H5Ldelete");
     --count;
   }
   if (file.reset() < 0)
     h5::fail(where, "H5Fclose");
-  return count;
+  return last_left;
 }
 
 namespace {

@@ -13,8 +13,9 @@ namespace isph2 {
 
 /// Deletes the last step groups of an H5Part file while their step attribute exceeds
 /// last_step (or they are incomplete), so that H5PartWriter's Append mode continues after
-/// last_step. Returns the number of steps left. Throws std::runtime_error naming the file.
-std::size_t truncateH5PartAfter(const std::string& path, std::int64_t last_step);
+/// last_step. Returns the step attribute of the last group left, -1 when none is left.
+/// Throws std::runtime_error naming the file.
+std::int64_t truncateH5PartAfter(const std::string& path, std::int64_t last_step);
 
 /// Rewrites a CSV file written by CsvWriter keeping its header, which must equal columns
 /// (else std::runtime_error), and the complete rows whose first value is <= last_key (a
