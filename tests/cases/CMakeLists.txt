@@ -6,6 +6,7 @@ add_executable(isph2_cases_tests
   test_bad_inputs.cpp
   test_overrides.cpp
   test_disorder.cpp
+  test_case_diff.cpp
 )
 target_link_libraries(isph2_cases_tests PRIVATE isph2_core Catch2::Catch2)
 target_compile_definitions(isph2_cases_tests PRIVATE

@@ -7,6 +7,7 @@ add_executable(isph2_io_tests
   main.cpp
   test_h5part.cpp
   test_csv.cpp
+  test_checkpoint.cpp
 )
 # ISPH2::hdf5 too: the tests inspect files with the HDF5 C API, not only through our reader.
 target_link_libraries(isph2_io_tests PRIVATE isph2_io isph2_hdf5 Catch2::Catch2)
