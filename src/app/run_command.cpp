@@ -177,8 +177,10 @@ int runCommand(const CaseArguments& args, const RunOptions& options) {
   if (!restarted) {
     out.writeParticles(sim.state());
     out.observables.writeRow(observe(c.definition, sim.state()));
-    out.writeCheckpoint(sim); // from now on a checkpoint exists, whenever the run dies
   }
+  // From now on the output directory holds a checkpoint, whenever the run dies (on a
+  // restart it may be another directory, or --force may have changed the case).
+  out.writeCheckpoint(sim);
 
   int code = exitcode::success;
   {
