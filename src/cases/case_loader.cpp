@@ -28,9 +28,8 @@ using toml_text::writeTable;
 /// Accepted keys per table; "geometry.fluid[]" is an element of the fluid array.
 const std::map<std::string, std::vector<std::string>>& schema() {
   static const std::map<std::string, std::vector<std::string>> s = {
-      {"",
-       {"case", "geometry", "resolution", "physics", "initial", "time", "scheme", "solver",
-        "output"}},
+      {"", {"case", "geometry", "resolution", "physics", "initial", "time", "scheme", "solver",
+            "output"}},
       {"case", {"name", "description", "observables"}},
       {"geometry", {"tank", "fluid", "periodic", "domain"}},
       {"geometry.tank", {"width", "height"}},
@@ -41,16 +40,15 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"physics", {"density", "gravity", "viscosity", "wall"}},
       {"initial", {"velocity", "omega", "speed", "pressure", "disorder", "seed"}},
       {"time", {"dt", "end", "cfl", "viscous", "gravity"}},
-      {"scheme",
-       {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha", "pressure_gradient",
-        "gradient_kernel", "viscous_laplacian", "xsph", "min_L_condition", "min_M_rcond",
-        "eta2_factor", "surface_jump_factor", "surface_jump_min", "surface", "shifting"}},
+      {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha",
+                  "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
+                  "min_L_condition", "min_M_rcond", "eta2_factor", "surface_jump_factor",
+                  "surface_jump_min", "surface", "shifting"}},
       {"scheme.surface",
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
       {"scheme.shifting", {"enabled", "coefficient", "max_fraction"}},
-      {"solver",
-       {"type", "tolerance", "max_iterations", "ilut_drop_tolerance", "ilut_fill_factor",
-        "warm_start", "fail_on_no_convergence"}},
+      {"solver", {"type", "tolerance", "max_iterations", "ilut_drop_tolerance",
+                  "ilut_fill_factor", "warm_start", "fail_on_no_convergence"}},
       {"output", {"interval", "diagnostics_interval", "checkpoint_interval"}},
   };
   return s;
