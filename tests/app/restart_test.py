@@ -88,6 +88,17 @@ def wait_for(path, timeout=60):
         time.sleep(0.02)
 
 
+def wait_for_rows(path, rows, timeout=60):
+    start = time.time()
+    while True:
+        with open(path) as f:
+            if sum(1 for _ in f) > rows:
+                return
+        if time.time() - start > timeout:
+            fail(path + " did not reach %d rows" % rows)
+        time.sleep(0.02)
+
+
 def sigkill():
     out = os.path.join(OUT, "killed")
     ckpt = os.path.join(out, "checkpoint.h5")
@@ -129,7 +140,7 @@ def signals():
                               out], env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                              text=True)
         wait_for(ckpt)
-        time.sleep(0.5)
+        wait_for_rows(os.path.join(out, "diagnostics.csv"), 3)  # a few steps are done
         p.send_signal(sig)
         _, err = p.communicate(timeout=60)
         if p.returncode != code:
