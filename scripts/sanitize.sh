@@ -4,10 +4,12 @@
 # its test (UBSan does not recover, ASan aborts).
 #
 # Only the core, io, cases and app tests: the VTK layer is not built (ISPH2_BUILD_VTK=OFF).
-# Its tests run our libraries inside pvpython/pvbatch and ParaView's Python, which are not
-# built with ASan: the ASan runtime would have to be LD_PRELOADed into them, and then it
-# reports ParaView's and Python's own leaks and allocator mismatches rather than ours.
-# (io's ParaView-reader test still runs: pvpython only reads a file our ASan build wrote.)
+# Its tests load our libraries into pvpython/pvbatch and ParaView's Python, which are not
+# built with ASan, so the ASan runtime would have to be LD_PRELOADed into those processes
+# (ASan must come first in the initial library list), where LeakSanitizer would also report
+# ParaView's and Python's own allocations. That has not been tried here; the VTK layer only
+# moves data between VTK and the core, which these tests cover. (io's ParaView-reader test
+# still runs: pvpython only reads a file that our ASan build wrote.)
 # Usage: scripts/sanitize.sh [ctest args], e.g. scripts/sanitize.sh -R cases
 set -eu
 cd "$(dirname "$0")/.."

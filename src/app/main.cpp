@@ -13,9 +13,10 @@ namespace {
 
 const char* const kExitCodes =
     "Exit codes: 0 success; 2 bad input (case file, --set, --scheme, command line);\n"
-    "3 numerical failure (NaN, CFL/viscous/gravity limit, particle left the domain, PPE\n"
-    "not converged: the last good state is written); 130 interrupted by SIGINT, 143 by\n"
-    "SIGTERM (the state and a checkpoint are written).";
+    "3 numerical failure (NaN, CFL/viscous/gravity limit, particle left the domain or\n"
+    "through a wall, surface collapse, PPE not converged: the last good state is\n"
+    "written); 130 interrupted by SIGINT, 143 by SIGTERM (the state and a checkpoint\n"
+    "are written).";
 
 /// The options run and info share: the case file and its overrides.
 void addCaseOptions(CLI::App& cmd, CaseArguments& args, std::optional<std::string>& scheme) {
@@ -53,12 +54,14 @@ int main(int argc, char** argv) {
                   "with --restart); gets case.toml (the case as run), diagnostics.csv, "
                   "observables.csv, particles.h5 (H5Part) and checkpoint.h5 (written at the "
                   "start, every output.checkpoint_interval simulated seconds, and at exit)");
-  run->add_option("--restart", run_options.restart,
-                  "Continue from a checkpoint (DIR/checkpoint.h5): the state, step and time "
-                  "are the checkpoint's, the outputs in the output directory are cut back to it "
-                  "and continued. Refused when the case differs (except time.end, [output])");
+  CLI::Option* restart = run->add_option(
+      "--restart", run_options.restart,
+      "Continue from a checkpoint (DIR/checkpoint.h5): the state, step and time "
+      "are the checkpoint's, the outputs in the output directory are cut back to it "
+      "and continued. Refused when the case differs (except time.end, [output])");
   run->add_flag("--force", run_options.force,
-                "With --restart: continue even when the case differs from the checkpoint's");
+                "With --restart: continue even when the case differs from the checkpoint's")
+      ->needs(restart);
   run->footer(kExitCodes);
   CLI::App* info = app.add_subcommand(
       "info", "Describe a case without running it: particle counts per kind, dt and its "
