@@ -42,7 +42,8 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"time", {"dt", "end", "cfl", "viscous", "gravity"}},
       {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha",
                   "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
-                  "min_L_condition", "min_M_rcond", "eta2_factor", "surface_jump_factor",
+                  "min_L_condition", "min_M_rcond", "min_stencil_dominance", "eta2_factor",
+                  "wall_approach_pressure", "clamp_negative_pressure", "surface_jump_factor",
                   "surface_jump_min", "surface", "shifting"}},
       {"scheme.surface",
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
@@ -354,12 +355,15 @@ void readScheme(const Reader& r, const table& root, CaseDefinition& d) {
   r.readEnum(*s, "scheme", "divergence", c.ppe.divergence, parseDivergenceForm);
   r.read(*s, "scheme", "near_surface_det", c.ppe.near_surface_det);
   r.read(*s, "scheme", "alpha", c.ppe.alpha);
+  r.read(*s, "scheme", "wall_approach_pressure", c.ppe.wall_approach_pressure);
+  r.read(*s, "scheme", "clamp_negative_pressure", c.ppe.clamp_negative_pressure);
   r.readEnum(*s, "scheme", "pressure_gradient", c.pressure_gradient, parsePressureGradientForm);
   r.readEnum(*s, "scheme", "gradient_kernel", c.gradient_kernel, parseGradientKernel);
   r.readEnum(*s, "scheme", "viscous_laplacian", c.viscous_laplacian, parseViscousLaplacian);
   r.read(*s, "scheme", "xsph", c.xsph.epsilon);
   r.read(*s, "scheme", "min_L_condition", c.geometry.min_L_condition);
   r.read(*s, "scheme", "min_M_rcond", c.sph2.min_M_rcond);
+  r.read(*s, "scheme", "min_stencil_dominance", c.sph2.min_stencil_dominance);
   r.read(*s, "scheme", "eta2_factor", c.sph2.eta2_factor);
   r.read(*s, "scheme", "surface_jump_factor", c.checks.surface_jump_factor);
   r.read(*s, "scheme", "surface_jump_min", c.checks.surface_jump_min);
