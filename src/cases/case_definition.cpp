@@ -64,6 +64,54 @@ bool inside(const FluidBlock& b, const Vec2& lo, const Vec2& hi, double dx) {
 
 std::string blockKey(std::size_t i) { return "geometry.fluid[" + std::to_string(i) + "]"; }
 
+std::string blockText(const FluidBlock& b) {
+  return "{ origin = " + vec(b.origin) + ", size = " + vec(b.size) + " }";
+}
+
+/// More particles than any run on one machine can hold: a mistyped dx (1e-6 for 1e-2)
+/// would otherwise exhaust memory, or overflow the builder's int lattice counts.
+constexpr double kMaxParticles = 1e8;
+
+/// Particles per side as the scene builder fills a block (cells of dx, rounded).
+double cellsAlong(double length, double dx) {
+  return std::round(length / dx);
+}
+
+/// Blocks overlapping by more than the tolerance would place particles twice; blocks that
+/// only touch (one's edge on the other's) are fine.
+bool overlap(const FluidBlock& a, const FluidBlock& b, double dx) {
+  const double tol = kInsideTolerance * std::max(1.0, dx);
+  const Vec2 lo = a.origin.cwiseMax(b.origin);
+  const Vec2 hi = (a.origin + a.size).cwiseMin(b.origin + b.size);
+  return ((hi - lo).array() > tol).all();
+}
+
+/// Each block holds at least one particle, all of them together at most kMaxParticles,
+/// and no two blocks overlap.
+void validateFluidCounts(const CaseDefinition& d) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < d.fluid.size(); ++i) {
+    const FluidBlock& b = d.fluid[i];
+    const double n = cellsAlong(b.size.x(), d.dx) * cellsAlong(b.size.y(), d.dx);
+    if (!(n >= 1.0))
+      fail(blockKey(i) + ".size", vec(b.size),
+           "holds no particle at resolution.dx = " + num(d.dx) +
+               " (each side needs at least dx / 2)");
+    total += n;
+    for (std::size_t j = 0; j < i; ++j)
+      if (overlap(d.fluid[j], b, d.dx))
+        fail(blockKey(i), blockText(b),
+             "overlaps " + blockKey(j) + " = " + blockText(d.fluid[j]) +
+                 " (its particles would be placed twice)");
+  }
+  if (d.tank) // wall and dummy layers, a few per dx of wall
+    total += 8.0 * (d.tank->width + 2.0 * d.tank->height) / d.dx;
+  if (!(total <= kMaxParticles))
+    fail("resolution.dx", num(d.dx),
+         "gives about " + approx(total) + " particles, more than the limit of " +
+             approx(kMaxParticles));
+}
+
 void validateFluid(const CaseDefinition& d) {
   if (d.fluid.empty())
     fail("geometry.fluid", "[]", "needs at least one fluid block {origin, size}");
@@ -74,7 +122,7 @@ void validateFluid(const CaseDefinition& d) {
     if (!(b.size.array() > 0.0).all() || !b.size.allFinite())
       fail(blockKey(i) + ".size", vec(b.size), "both sides must be positive");
     if (d.tank && !inside(b, Vec2::Zero(), Vec2(d.tank->width, d.tank->height), d.dx))
-      fail(blockKey(i), "{ origin = " + vec(b.origin) + ", size = " + vec(b.size) + " }",
+      fail(blockKey(i), blockText(b),
            "lies outside the tank [0, " + num(d.tank->width) + "] x [0, " + num(d.tank->height) +
                "]");
   }
@@ -153,6 +201,11 @@ void validatePhysicsAndInitial(const CaseDefinition& d) {
   if (!std::isfinite(d.initial.omega))
     fail("initial.omega", num(d.initial.omega), "must be finite");
   nonNegative("initial.speed", d.initial.speed);
+  // Half a spacing would let neighbours swap places or coincide.
+  if (!(d.initial.disorder >= 0.0 && d.initial.disorder < 0.5))
+    fail("initial.disorder", num(d.initial.disorder), "must be in [0, 0.5) (a fraction of dx)");
+  if (d.initial.seed < 0)
+    fail("initial.seed", std::to_string(d.initial.seed), "must be zero or positive");
   const bool tg = d.initial.velocity == InitialVelocity::TaylorGreen ||
                   d.initial.pressure == InitialPressure::TaylorGreen;
   if (tg && !(d.periodic.x && d.periodic.y))
@@ -173,6 +226,7 @@ void validateDomainAndOutput(const CaseDefinition& d) {
            "lies outside geometry.domain " + vec(d.domain_lo) + " - " + vec(d.domain_hi));
   positive("output.interval", d.output.interval);
   nonNegative("output.diagnostics_interval", d.output.diagnostics_interval);
+  nonNegative("output.checkpoint_interval", d.output.checkpoint_interval);
 }
 
 /// Wraps the scheme's own validate() so its message says which part of the case it is.
@@ -193,6 +247,7 @@ void CaseDefinition::validate() const {
     positive("geometry.tank.height", tank->height);
   }
   validateFluid(*this);
+  validateFluidCounts(*this);
   validatePeriodic(*this);
   validatePhysicsAndInitial(*this);
   validateTimeStep(*this);

@@ -36,11 +36,20 @@ struct InitialConditions {
   InitialPressure pressure = InitialPressure::Zero;
   double omega = 0.0;  ///< rigid rotation [rad/s], about the centroid of the fluid
   double speed = 0.0;  ///< Taylor-Green velocity amplitude U [m/s]
+  /// Fluid particles start off the lattice by up to +-disorder dx in x and y (uniform,
+  /// independent), drawn from a generator seeded with `seed`: the same case gives the same
+  /// particles. Walls stay on their lattice. 0: a perfect lattice.
+  double disorder = 0.0;
+  int seed = 1;
 };
 
 struct OutputSettings {
   double interval = 0.01; ///< simulated seconds between particle outputs
   double diagnostics_interval = 0.0; ///< 0: every step
+  /// Simulated seconds between checkpoints (isph2 run also writes one at the start and at
+  /// exit); 0: only those. 0.1 s is 100-1,000 steps of the paper's cases: little work is lost
+  /// and a checkpoint (one particle frame) costs far less than the steps between.
+  double checkpoint_interval = 0.1;
 };
 
 /// Where a wave case measures (observables solitary_wave; see wave_gauges.hpp).

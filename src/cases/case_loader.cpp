@@ -3,6 +3,7 @@
 // section is read strictly into structs that start from their default member initialisers.
 #include "cases/case_loader.hpp"
 
+#include "cases/case_file.hpp"
 #include "cases/toml_text.hpp"
 #include "cases/wavemaker_loader.hpp"
 #include "kernels/kernels.hpp"
@@ -12,7 +13,6 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -39,18 +39,19 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"geometry.domain", {"lo", "hi"}},
       {"resolution", {"dx", "h_over_dx", "kernel"}},
       {"physics", {"density", "gravity", "viscosity", "wall"}},
-      {"initial", {"velocity", "omega", "speed", "pressure"}},
+      {"initial", {"velocity", "omega", "speed", "pressure", "disorder", "seed"}},
       {"time", {"dt", "end", "cfl", "viscous", "gravity"}},
       {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha",
                   "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
                   "min_L_condition", "min_M_rcond", "min_stencil_dominance", "eta2_factor",
-                  "wall_approach_pressure", "clamp_negative_pressure", "surface", "shifting"}},
+                  "wall_approach_pressure", "clamp_negative_pressure", "surface_jump_factor",
+                  "surface_jump_min", "surface", "shifting"}},
       {"scheme.surface",
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
       {"scheme.shifting", {"enabled", "coefficient", "max_fraction"}},
       {"solver", {"type", "tolerance", "max_iterations", "ilut_drop_tolerance",
                   "ilut_fill_factor", "warm_start", "fail_on_no_convergence"}},
-      {"output", {"interval", "diagnostics_interval"}},
+      {"output", {"interval", "diagnostics_interval", "checkpoint_interval"}},
       {"wave_maker", {"motion", "wave_height", "depth", "k_lambda", "table", "start"}},
       {"gauges", {"elevation", "velocity"}},
   };
@@ -367,6 +368,8 @@ void readScheme(const Reader& r, const table& root, CaseDefinition& d) {
   r.read(*s, "scheme", "min_M_rcond", c.sph2.min_M_rcond);
   r.read(*s, "scheme", "min_stencil_dominance", c.sph2.min_stencil_dominance);
   r.read(*s, "scheme", "eta2_factor", c.sph2.eta2_factor);
+  r.read(*s, "scheme", "surface_jump_factor", c.checks.surface_jump_factor);
+  r.read(*s, "scheme", "surface_jump_min", c.checks.surface_jump_min);
   if (const table* t = r.subtable(*s, "scheme", "surface")) {
     r.readEnum(*t, "scheme.surface", "method", c.surface.method, parseSurfaceMethod);
     r.read(*t, "scheme.surface", "lambda_surface", c.surface.lambda_surface);
@@ -411,6 +414,8 @@ void readPhysicsAndInitial(const Reader& r, const table& root, CaseDefinition& d
     r.read(*t, "initial", "omega", d.initial.omega);
     r.read(*t, "initial", "speed", d.initial.speed);
     r.readEnum(*t, "initial", "pressure", d.initial.pressure, parseInitialPressure);
+    r.read(*t, "initial", "disorder", d.initial.disorder);
+    r.read(*t, "initial", "seed", d.initial.seed);
   }
 }
 
@@ -425,6 +430,7 @@ void readTimeAndOutput(const Reader& r, const table& root, CaseDefinition& d) {
   if (const table* t = r.subtable(root, "", "output")) {
     r.read(*t, "output", "interval", d.output.interval);
     r.read(*t, "output", "diagnostics_interval", d.output.diagnostics_interval);
+    r.read(*t, "output", "checkpoint_interval", d.output.checkpoint_interval);
   }
 }
 
@@ -449,6 +455,7 @@ std::string effectiveText(const table& root, const std::string& source, const Ca
 
 LoadedCase loadCaseText(std::string_view toml_text, const std::string& source_name,
                         const CaseOverrides& overrides) {
+  checkUtf8(toml_text, source_name);
   table root;
   try {
     root = toml::parse(toml_text, std::string_view(source_name));
@@ -487,15 +494,6 @@ LoadedCase loadCaseText(std::string_view toml_text, const std::string& source_na
     c->insert("name", d.name);
   out.effective_toml = effectiveText(root, source_name, overrides);
   return out;
-}
-
-LoadedCase loadCaseFile(const std::string& path, const CaseOverrides& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw CaseError(path + ": cannot open the case file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return loadCaseText(text.str(), path, overrides);
 }
 
 CaseDefinition loadCase(const std::string& path, const CaseOverrides& overrides) {

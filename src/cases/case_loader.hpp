@@ -11,20 +11,21 @@
 //   [resolution]  dx (required), h_over_dx, kernel
 //   [physics]     density, gravity = [gx, gy], viscosity, wall = no_slip|free_slip
 //   [initial]     velocity = rest|rigid_rotation|taylor_green, omega, speed,
-//                 pressure = zero|hydrostatic|rotating_square_series|taylor_green
+//                 pressure = zero|hydrostatic|rotating_square_series|taylor_green,
+//                 disorder (fraction of dx, [0, 0.5)), seed (integer >= 0)
 //   [time]        dt, end, cfl, viscous, gravity
 //   [scheme]      preset = isph2|conventional, then overrides of the preset:
 //                 ppe_laplacian, divergence, near_surface_det, alpha, pressure_gradient,
 //                 gradient_kernel, viscous_laplacian, xsph (epsilon), min_L_condition,
-//                 min_M_rcond, eta2_factor
+//                 min_M_rcond, eta2_factor, surface_jump_factor, surface_jump_min
 //   [scheme.surface]  method, lambda_surface, lambda_interior, det_surface,
 //                     scan_radius_factor
 //   [scheme.shifting] enabled, coefficient, max_fraction
 //   [solver]      type = bicgstab_ilut|bicgstab_diagonal|umfpack, tolerance, max_iterations,
 //                 ilut_drop_tolerance, ilut_fill_factor, warm_start, fail_on_no_convergence
-//   [output]      interval, diagnostics_interval
 //   [wave_maker]  motion = goring|table, wave_height, depth, k_lambda, table, start
 //   [gauges]      elevation = [x, ...], velocity = [[x, y], ...]  (see wavemaker_loader.hpp)
+//   [output]      interval, diagnostics_interval, checkpoint_interval
 #pragma once
 
 #include "cases/case_definition.hpp"
