@@ -17,7 +17,8 @@
 //   [scheme]      preset = isph2|conventional, then overrides of the preset:
 //                 ppe_laplacian, divergence, near_surface_det, alpha, pressure_gradient,
 //                 gradient_kernel, viscous_laplacian, xsph (epsilon), min_L_condition,
-//                 min_M_rcond, eta2_factor, surface_jump_factor, surface_jump_min
+//                 min_M_rcond, min_stencil_dominance, eta2_factor, wall_approach_pressure,
+//                 clamp_negative_pressure, surface_jump_factor, surface_jump_min
 //   [scheme.surface]  method, lambda_surface, lambda_interior, det_surface,
 //                     scan_radius_factor
 //   [scheme.shifting] enabled, coefficient, max_fraction
