@@ -44,7 +44,8 @@ std::vector<Vec2> viscousAcceleration(const Geometry& g, const Sph2Geometry* sph
   }
   // The SPH(2) Laplacian as its stencil: the same values, except that rows with a weak
   // diagonal (sparse splash, near-singular M_i) take Morris weights, as in the PPE. Applied
-  // directly there, nu lap v reached 10^4 m/s^2 in the dam break's splash.
+  // directly, nu lap v gave a splash particle of the 5 mm dam break a 13 m/s kick in one step
+  // (2.7e4 m/s^2, measured at t = 1.85 s).
   PpeStencil stencil;
   if (laplacian == ViscousLaplacian::Sph2) {
     if (!sph2)

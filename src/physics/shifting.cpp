@@ -32,9 +32,9 @@ Vec2 fickianShift(const Geometry& g, std::size_t i, double w_dx) {
 
 /// phi_i + grad phi_i . dr_i, limited to the range of phi over i and its fluid neighbours.
 /// In splashes and thin sheets the velocity varies by metres per second over one spacing
-/// and the corrected gradient of a nearly singular L_i is large: unlimited, the first-order
-/// carry turned shifts of 0.1 dx into accelerations of 100 m/s^2 at the dam-break front.
-/// Limited, a shift interpolates between neighbouring values and never makes new extrema.
+/// and the corrected gradient of a nearly singular L_i is large, so the unlimited carry can
+/// make values that no neighbour has. Limited, a shift only interpolates between
+/// neighbouring values (a safeguard; its effect alone was not measured).
 double carried(const Geometry& g, std::span<const Kind> kind, std::span<const double> phi,
                const Vec2& grad, std::size_t i, const Vec2& dr) {
   double lo = phi[i], hi = phi[i];
