@@ -18,11 +18,7 @@
 namespace isph2 {
 namespace {
 
-std::string num(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string num(double v) { return shortestNumber(v); }
 
 /// Four significant digits, for derived numbers such as limits.
 std::string approx(double v) {

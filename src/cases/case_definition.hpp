@@ -6,11 +6,19 @@
 #include "physics/piston.hpp"
 #include "solver/scheme_settings.hpp"
 
+#include <charconv>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace isph2 {
+
+/// The shortest text that reads back as `v` (for messages and column names).
+inline std::string shortestNumber(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
 
 /// A rectangle of fluid particles [origin, origin + size], filled on a dx lattice.
 struct FluidBlock {

@@ -11,11 +11,7 @@
 namespace isph2 {
 namespace {
 
-std::string num(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string num(double v) { return shortestNumber(v); }
 
 [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) {
   throw std::invalid_argument(key + " = " + value + ": " + why);

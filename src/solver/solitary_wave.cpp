@@ -11,11 +11,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string num(double v) { return shortestNumber(v); }
 
 /// The Goring wave that the case's paddle makes, or nullptr (no wave maker, or a table).
 const GoringMotion* theory(const CaseDefinition& def) {
