@@ -28,8 +28,11 @@ struct Sph2Settings {
   /// diagonal (negative sum): such a row gives no maximum principle, and on the dam break's
   /// thin front it produced -55 kPa and a 7 m/s particle within one step. Interior rows
   /// have all c_ij > 0 (ratio 1), so any value in (0, 1) only catches the bad rows; 0
-  /// switches the check off.
-  double min_stencil_dominance = 0.5;
+  /// switches the check off. 0.9 rather than 0.5: at 0.5 the paper dam break (dx 5 mm)
+  /// stopped at t = 2.91 s (a converged solve gave 1.15 MPa on a near-surface cluster), at 0.9
+  /// it reaches 3 s; Martin & Moyce fronts, the hydrostatic tank and Taylor-Green at +-0.4 dx
+  /// disorder (no weak rows at all) were the same within 0.5 % with either value.
+  double min_stencil_dominance = 0.9;
   void validate() const;
 };
 

@@ -102,7 +102,13 @@ TEST_CASE("the PPE stencil reproduces the SPH(2) Laplacian of any field", "[oper
 TEST_CASE("PPE stencil rows with a weak diagonal take Morris coefficients, the others stay SPH(2)",
           "[operators][exact]") {
   const Setup s = perturbedPatch(0.4);
-  const Sph2Geometry s2 = buildSph2Geometry(s.geometry); // default min_stencil_dominance 0.5
+  const double dominance = GENERATE(0.5, Sph2Settings{}.min_stencil_dominance);
+  CAPTURE(dominance);
+  const Sph2Geometry s2 = [&] {
+    Sph2Settings guard;
+    guard.min_stencil_dominance = dominance;
+    return buildSph2Geometry(s.geometry, guard);
+  }();
   const Sph2Geometry raw = [&] {
     Sph2Settings off;
     off.min_stencil_dominance = 0.0;
@@ -119,7 +125,7 @@ TEST_CASE("PPE stencil rows with a weak diagonal take Morris coefficients, the o
       diagonal += sph2.c[k];
       magnitude += std::abs(sph2.c[k]);
     }
-    const bool expect_weak = diagonal < 0.5 * magnitude;
+    const bool expect_weak = diagonal < dominance * magnitude;
     CHECK(static_cast<bool>(guarded.weak_row[i]) == expect_weak);
     const PpeStencil& expected = expect_weak ? morris : sph2;
     for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
