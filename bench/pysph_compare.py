@@ -277,6 +277,8 @@ def main():
     a.out = os.path.abspath(a.out)
     if a.child:
         return child(a)
+    if any(n in ISPH2_SCHEMES for n in a.only) and not os.access(a.bin, os.X_OK):
+        sys.exit(f"pysph_compare: {a.bin} not found; build first (sh scripts/build.sh)")
     reference = [r for r in read_csv(a.reference) if r["T"] <= 3.0]
     results = []
     for name in a.only:
