@@ -2,3 +2,16 @@
 add_executable(isph2_bench_operators bench_operators.cpp)
 target_link_libraries(isph2_bench_operators PRIVATE isph2_core)
 isph2_set_warnings(isph2_bench_operators)
+
+# Smoke test of the trade study (bench/trade_study.py --quick on the smallest problem: the
+# operator table and two short hydrostatic runs, a few seconds): the script drives both
+# executables, parses their outputs and draws the plots; it fails on a run that exits with
+# anything but 0 or 3 (a bad --set is exit 2) and on missing figures.
+if(BUILD_TESTING)
+  add_test(NAME bench:trade_study_quick
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trade_study.py --quick
+                   --only operators hydrostatic --variants isph2 --smoke
+                   --bin $<TARGET_FILE:isph2>
+                   --bench-operators $<TARGET_FILE:isph2_bench_operators>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/trade_study_smoke)
+endif()
