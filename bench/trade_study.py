@@ -72,6 +72,9 @@ VARIANTS = {
     "isph2+cubic": ("isph2", ['resolution.kernel="cubic_spline"'], "cubic spline kernel"),
     "isph2+quintic": ("isph2", ['resolution.kernel="quintic_spline"'], "quintic spline kernel"),
     "isph2+h1.6": ("isph2", ["resolution.h_over_dx=1.6"], "h/dx = 1.6 (default 1.3)"),
+    # The solitary wave's conventional runs at the case's 2e-3 s stop (README: conventional
+    # needs 1e-3 s at dx = 1 cm); the smaller step is the price it pays.
+    "conv+dt1e-3": ("conventional", ["time.dt=1e-3"], "conventional with dt = 1e-3 s"),
 }
 
 ALL_CHOICES = list(VARIANTS)
@@ -83,11 +86,14 @@ PROBLEMS = {
     "taylor_green": {
         "case": "cases/taylor_green.toml", "until": 0.3,
         "dx": [0.05, 0.03125, 0.02], "variants": ALL_CHOICES,
+        # The presets one step coarser / finer, so that equal costs overlap.
+        "extra_dx": {"isph2": [0.0625], "conventional": [0.015625]},
         "quick": {"dx": [0.1, 0.05], "until": 0.1},
         "what": "Taylor-Green vortex, Re 100, dt 2e-3 s, to t = 0.3 s: RMS velocity error / U"},
     "hydrostatic": {
         "case": "cases/hydrostatic.toml", "until": 0.3,
         "dx": [0.025, 1 / 60, 0.0125], "variants": HYDRO_CHOICES,
+        "extra_dx": {"conventional": [0.01]},
         "quick": {"dx": [0.05, 0.025], "until": 0.1},
         "what": "still water 0.3 m deep, dt 1e-3 s, to t = 0.3 s: |p_bottom / (rho g H) - 1|"},
     "dam_break": {
@@ -95,8 +101,9 @@ PROBLEMS = {
         "dx": [0.02, 0.2 / 15, 0.01], "variants": [
             "isph2", "conventional", "isph2+ppe_morris", "conv+ppe_sph2",
             "isph2+grad_symmetric", "isph2+grad_sph2", "isph2+div_standard",
-            "isph2+div_corrected", "isph2+no_shift", "conv+no_shift", "isph2+umfpack",
-            "isph2+tol1e-4", "isph2+cubic", "isph2+h1.6"],
+            "isph2+grad_standard", "isph2+div_corrected", "isph2+no_shift", "conv+no_shift",
+            "isph2+ilut", "isph2+umfpack", "isph2+tol1e-6", "isph2+tol1e-4", "isph2+cubic",
+            "isph2+quintic", "isph2+h1.6"],
         # The presets also at the finest resolution, for finer conventional vs coarser I-SPH(2).
         "extra_dx": {"isph2": [0.005], "conventional": [0.2 / 30, 0.005]},
         "quick": {"dx": [0.04, 0.02], "until": 0.15},
@@ -104,14 +111,16 @@ PROBLEMS = {
                 "front error at the reference points (T = 0.41 .. 3.33)"},
     "solitary": {
         "case": "cases/solitary_wave.toml", "until": 3.6,
-        "dx": [0.04, 0.2 / 7, 0.02], "variants": ["isph2", "conventional"],
+        "dx": [0.04, 0.2 / 7, 0.02], "variants": ["isph2", "conventional", "conv+dt1e-3"],
         # Diagnostics every step: the gauges' peaks are sampled every step and steps counted.
         "set": ["time.dt=2e-3", "output.diagnostics_interval=0.0", "geometry.tank.width=4.0",
                 "geometry.fluid=[{origin=[0.0,0.0],size=[4.0,0.2]}]",
                 "gauges.elevation=[1.0,2.0,3.0]", "gauges.velocity=[[2.0,0.1]]"],
         "quick": {"dx": [0.04], "until": 2.0},
-        "what": "solitary wave H/h = 0.2 on a shortened 4 m flume, dt 2e-3 s, to t = 3.6 s: "
-                "crest retention max eta(3 m) / max eta(1 m), and max eta(1 m) / H"},
+        "what": "solitary wave H/h = 0.2 on a shortened 4 m flume, dt 2e-3 s (conv+dt1e-3: "
+                "1e-3 s), to t = 3.6 s: "
+                "crest heights at the gauges x = 1, 2, 3 m against theory (H), and the "
+                "retention max eta(3 m) / max eta(1 m) (theory 1)"},
 }
 QUICK_VARIANTS = ["isph2", "conventional", "isph2+ppe_morris", "isph2+grad_sph2",
                   "isph2+tol1e-4"]
@@ -247,34 +256,40 @@ def measure_dam_break(out):
             break
         k = next(i for i in range(1, len(T)) if T[i] >= t_ref)
         z = Z[k - 1] + (Z[k] - Z[k - 1]) * (t_ref - T[k - 1]) / (T[k] - T[k - 1])
-        errors.append((z - z_ref) / z_ref)
+        errors.append((t_ref, (z - z_ref) / z_ref))
     if not errors:
         return {"error": math.nan, "points": 0}
-    return {"error": math.sqrt(sum(e * e for e in errors) / len(errors)),
-            "error2": max(abs(e) for e in errors), "points": len(errors)}
+    # The early points (T < 2) also measure the experiment's release of the column, which a
+    # simulation from rest does not model; the late points measure the front's speed.
+    late = [e for t, e in errors if t >= 2.0]
+    rms = lambda es: math.sqrt(sum(e * e for e in es) / len(es)) if es else math.nan  # noqa
+    return {"error": rms([e for _, e in errors]), "error2": rms(late), "points": len(errors)}
 
 
 def measure_solitary(out):
-    """Crest retention: the crest height at the last gauge over that at the first."""
+    """Crest heights at the gauges against theory (which keeps the height H at every gauge):
+    error = RMS over the gauges of max eta / max eta_theory - 1; retention = crest height at
+    the last gauge over that at the first (theory 1)."""
     rows = read_csv(os.path.join(out, "observables.csv"))
     if not rows:
         return {"error": math.nan}
     gauges = sorted((float(k[5:]), k) for k in rows[0] if re.fullmatch(r"eta_x[0-9.]+", k))
     peaks = [max(r[k] for r in rows) for _, k in gauges]
     theory = [max(r[k.replace("eta_", "eta_theory_")] for r in rows) for _, k in gauges]
+    ratios = [p / t - 1.0 for p, t in zip(peaks, theory)]
     retention = peaks[-1] / peaks[0] if peaks[0] > 0 else math.nan
-    theory_retention = theory[-1] / theory[0]
-    # Error: loss of crest height between the gauges relative to theory (which keeps it).
-    return {"error": abs(retention / theory_retention - 1.0), "retention": retention,
-            "error2": peaks[0] / theory[0], "gauge_peaks": " ".join(f"{p:.4f}" for p in peaks)}
+    return {"error": math.sqrt(sum(e * e for e in ratios) / len(ratios)),
+            "error2": retention / (theory[-1] / theory[0]), "retention": retention,
+            "gauge_peaks": " ".join(f"{p / t:.3f}" for p, t in zip(peaks, theory))}
 
 
 MEASURES = {"taylor_green": measure_taylor_green, "hydrostatic": measure_hydrostatic,
             "dam_break": measure_dam_break, "solitary": measure_solitary}
 ERROR_NAMES = {"taylor_green": ("RMS velocity error / U at the end", "KE / KE_exact - 1"),
                "hydrostatic": ("|p_bottom / rho g H - 1| at the end", "max speed / sqrt(g H)"),
-               "dam_break": ("RMS relative front error", "max |relative front error|"),
-               "solitary": ("|retention / theory - 1|", "crest at first gauge / H")}
+               "dam_break": ("RMS relative front error", "RMS relative front error, T >= 2"),
+               "solitary": ("RMS crest height error at the gauges",
+                            "retention H(3 m) / H(1 m)")}
 
 
 def run_operators(bench, quick):
@@ -285,7 +300,7 @@ def run_operators(bench, quick):
     return list(csv.DictReader(proc.stdout.splitlines()))
 
 
-COLUMNS = ["problem", "variant", "dx", "particles", "exit", "t_reached", "check", "steps",
+COLUMNS = ["problem", "variant", "dx", "out", "particles", "exit", "t_reached", "check", "steps",
            "cpu_s", "step_cpu_s", "wall_s", "step_s", "load", "cpu_per_sim_s", "wall_per_sim_s", "ms_per_step",
            "ns_per_particle_step", "solve_share", "ppe_iterations", "error", "error2", "points",
            "retention", "gauge_peaks", "command"]
@@ -327,10 +342,102 @@ def markdown(results, operators, quick, header):
                 f"{fmt(100 * r.get('solve_share', math.nan), '.0f')} | {fmt(r.get('error'))} | "
                 f"{fmt(r.get('error2'))} |")
         lines.append("")
+    lines += summary_tables(results)
     lines += ["Variants:", ""] + [f"- `{k}`: {v[2]} (`--scheme {v[0]}`"
                                   + "".join(f" --set {s}" for s in v[1]) + ")"
                                   for k, v in VARIANTS.items()]
     return "\n".join(lines) + "\n"
+
+
+def geometric_mean(xs):
+    xs = [x for x in xs if x > 0 and math.isfinite(x)]
+    return math.exp(sum(math.log(x) for x in xs) / len(xs)) if xs else math.nan
+
+
+def ok(r):
+    return r is not None and r["exit"] == 0 and r.get("error", math.nan) > 0 and \
+        math.isfinite(r.get("error", math.nan)) and math.isfinite(r["cpu_per_sim_s"])
+
+
+def summary_tables(results):
+    """Each choice against its preset, per problem: CPU cost ratio and error ratio
+    (geometric means over the resolutions where both ran to the end), then the presets at
+    equal cost."""
+    by = {(r["problem"], r["variant"], round(r["dx"], 8)): r for r in results}
+    problems = [p for p in PROBLEMS if any(r["problem"] == p for r in results)]
+    lines = ["## Each choice against its preset", "",
+             "cost = CPU time of the steps relative to the preset at the same dx, error = error "
+             "relative to the preset's (both geometric means over the resolutions where both "
+             "reached the end; below 1 is cheaper / more accurate); (fails at dx ...) "
+             "lists the resolutions where the variant stopped (exit 3).", "",
+             "| variant | " + " | ".join(f"{p} cost | {p} error" for p in problems) + " |",
+             "|" + "---|" * (1 + 2 * len(problems))]
+    for v, (preset, _, _) in VARIANTS.items():
+        if v in ("isph2", "conventional"):
+            continue
+        cells, any_run = [], False
+        for p in problems:
+            mine = [r for r in results if r["problem"] == p and r["variant"] == v]
+            any_run |= bool(mine)
+            pairs = [(r, by.get((p, preset, round(r["dx"], 8)))) for r in mine]
+            pairs = [(r, b) for r, b in pairs if ok(r) and ok(b)]
+            fails = [f"{r['dx']:.3g}" for r in mine if r["exit"] != 0]
+            cost = geometric_mean([r["cpu_per_sim_s"] / b["cpu_per_sim_s"] for r, b in pairs])
+            err = geometric_mean([r["error"] / b["error"] for r, b in pairs])
+            note = f" (fails at dx {', '.join(fails)})" if fails else ""
+            cells += ["-", "-"] if not mine else [fmt(cost, ".2f"), fmt(err, ".3g") + note]
+        if any_run:
+            lines.append(f"| {v} (vs {preset}) | " + " | ".join(cells) + " |")
+    lines += ["", "## The presets at equal cost", "",
+              "For each I-SPH(2) run: the conventional error at the same CPU cost, interpolated "
+              "log-log between the conventional runs (extrapolation is not done: `-` where the "
+              "I-SPH(2) cost is outside the conventional range).", "",
+              "| problem | against | I-SPH(2) dx | CPU s per sim. s | I-SPH(2) error | "
+              "conventional error at that cost | conventional / I-SPH(2) |",
+              "|---|---|---|---|---|---|---|"]
+    for p in problems:
+        for base in ("conventional", "conv+dt1e-3"):
+            conv = sorted((r["cpu_per_sim_s"], r["error"]) for r in results
+                          if r["problem"] == p and r["variant"] == base and ok(r))
+            if not conv:
+                continue
+            for r in sorted((r for r in results if r["problem"] == p and r["variant"] == "isph2"
+                             and ok(r)), key=lambda r: -r["dx"]):
+                c = interpolate_loglog(conv, r["cpu_per_sim_s"])
+                lines.append(f"| {p} | {base} | {r['dx']:.4g} | {fmt(r['cpu_per_sim_s'])} | "
+                             f"{fmt(r['error'])} | {fmt(c)} | {fmt(c / r['error'], '.2f')} |")
+    return lines + [""]
+
+
+def interpolate_loglog(points, x):
+    for (x0, y0), (x1, y1) in zip(points, points[1:]):
+        if x0 <= x <= x1 and x1 > x0:
+            f = math.log(x / x0) / math.log(x1 / x0)
+            return math.exp(math.log(y0) + f * (math.log(y1) - math.log(y0)))
+    return math.nan
+
+
+def read_results(path):
+    """The runs of an earlier study (trade_study.csv), for --report-only."""
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    numeric = {"problem", "variant", "check", "command", "gauge_peaks", "out"}
+    out = []
+    for row in rows:
+        r = {}
+        for k, v in row.items():
+            if k in numeric:
+                r[k] = v
+            elif v == "":
+                r[k] = math.nan
+            else:
+                r[k] = float(v)
+        r["exit"] = int(r["exit"])
+        r["particles"] = int(r["particles"])
+        if not r.get("out"):  # older CSVs: the run directory is the command's --out
+            r["out"] = r["command"].split(" --out ")[-1]
+        out.append(r)
+    return out
 
 
 def operator_table(rows):
@@ -368,6 +475,9 @@ def main():
                                       "or OUT/quick with --quick)")
     ap.add_argument("--jobs", type=int, default=1, help="runs at once (default 1)")
     ap.add_argument("--list", action="store_true", help="list the runs and exit")
+    ap.add_argument("--report-only", action="store_true",
+                    help="no runs: tables and plots again from RESULTS/trade_study.csv and "
+                         "operators.csv")
     ap.add_argument("--smoke", action="store_true",
                     help="the ctest smoke test: --quick with every run cut to t = 0.05 s")
     a = ap.parse_args()
@@ -389,6 +499,8 @@ def main():
     results_dir = a.results or (os.path.join(a.out, "quick") if a.quick
                                 else os.path.join(ROOT, "bench", "results"))
     os.makedirs(results_dir, exist_ok=True)
+    if a.report_only:
+        return report_only(results_dir, a.quick)
     started = time.monotonic()
     header = (f"Measured {time.strftime('%Y-%m-%d %H:%M')} on {os.cpu_count()} cores, "
               f"load average at the start {load_average():.1f}; {a.jobs} run(s) at a time, "
@@ -412,6 +524,29 @@ def main():
         f.write(text)
     print(text)
     return check_harness(results, operators, results_dir)
+
+
+def report_only(results_dir, quick):
+    """Tables and plots again from the CSV; where a run's directory still exists its error
+    measures are computed again from its observables.csv (the costs are the CSV's)."""
+    results = read_results(os.path.join(results_dir, "trade_study.csv"))
+    for r in results:
+        if os.path.exists(os.path.join(r["out"], "observables.csv")):
+            r.update(MEASURES[r["problem"]](r["out"]))
+    write_runs_csv(os.path.join(results_dir, "trade_study.csv"), results)
+    op_path = os.path.join(results_dir, "operators.csv")
+    operators = list(csv.DictReader(open(op_path))) if os.path.exists(op_path) else []
+    md = os.path.join(results_dir, "trade_study.md")
+    # Keep the measured header (date, load, command, duration) of the study itself.
+    header = open(md).read().split("\n")[2] if os.path.exists(md) else ""
+    note = " Tables redrawn with --report-only (errors from the runs' observables.csv)."
+    header += "" if header.endswith(note) else note
+    trade_plots.plot_all(results, results_dir, ERROR_NAMES, PROBLEMS)
+    text = markdown(results, operators, quick, header)
+    with open(md, "w") as f:
+        f.write(text)
+    print(text)
+    return 0
 
 
 def check_harness(results, operators, results_dir):
