@@ -19,13 +19,14 @@ on an idle core; on a shared machine the wall time is inflated by the load (meas
 at load 10 on 2 cores), so the curves and ratios use CPU time (the wall figures are in the
 CSV: wall_s for the process, wall_per_sim_s for the steps).
 Output writing is kept out of the measurement: one particle frame at the end, no periodic
-checkpoints ([output] interval = end, checkpoint_interval = 0).
+checkpoints ([output] interval = 100 s, checkpoint_interval = 0).
 
 Writes RESULTS/trade_study.csv (one row per run, failures included with the time and check
 that stopped them), RESULTS/trade_study.md (the tables), RESULTS/operators.csv and
 RESULTS/*.png (error against cost, one curve per variant across resolutions). The full study
-takes about 40-60 min on a loaded 2-core machine; --quick (coarse resolutions, few variants,
-short runs) a few minutes; results of --quick go to OUT/quick unless --results is given.
+(177 runs) took 22 min with --jobs 2 on the 2-core machine at load 16-22, for 8.2 min of CPU
+time (on an idle machine it would take about 5 min); --quick (coarse resolutions, 5
+variants, short runs) about a minute; its results go to OUT/quick unless --results is given.
 """
 import argparse
 import concurrent.futures
@@ -116,7 +117,7 @@ PROBLEMS = {
         "set": ["time.dt=2e-3", "output.diagnostics_interval=0.0", "geometry.tank.width=4.0",
                 "geometry.fluid=[{origin=[0.0,0.0],size=[4.0,0.2]}]",
                 "gauges.elevation=[1.0,2.0,3.0]", "gauges.velocity=[[2.0,0.1]]"],
-        "quick": {"dx": [0.04], "until": 2.0},
+        "quick": {"dx": [0.04], "until": 3.6},
         "what": "solitary wave H/h = 0.2 on a shortened 4 m flume, dt 2e-3 s (conv+dt1e-3: "
                 "1e-3 s), to t = 3.6 s: "
                 "crest heights at the gauges x = 1, 2, 3 m against theory (H), and the "
