@@ -7,6 +7,7 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 add_library(isph2_core STATIC
   particles/particle_set.cpp
   kernels/kernels.cpp
+  neighbours/neighbour_cache.cpp
   neighbours/neighbour_list.cpp
   operators/geometry.cpp
   operators/basic_operators.cpp

@@ -86,9 +86,11 @@ void printCost(const CaseDefinition& d, const ParticleCounts& counts, double sup
   const double pairs = neighbours * static_cast<double>(counts.total());
   // Per pair: neighbour index 4, r_ij 16, w 8, grad w 16, corrected grad w 16, F_ij 8,
   // stencil 8, matrix entry 12 (value + column) = 88 B; ILUT keeps up to fill_factor
-  // entries per matrix entry (12 B each).
+  // entries per matrix entry (12 B each), ILU(0) one.
   const bool ilut = d.scheme.solver.kind == LinearSolverKind::BicgstabIlut;
-  const double per_pair = 88.0 + (ilut ? 12.0 * d.scheme.solver.ilut_fill_factor : 0.0);
+  const bool ilu0 = d.scheme.solver.kind == LinearSolverKind::BicgstabIlu0;
+  const double per_pair =
+      88.0 + (ilut ? 12.0 * d.scheme.solver.ilut_fill_factor : 0.0) + (ilu0 ? 12.0 : 0.0);
   // Per particle: state 98 B, L/L^-1/det/lambda/V 89 B, SPH(2) G and M^-1 121 B, solver
   // vectors ~80 B, with a second copy of the state for the last good one: ~490 B.
   const double per_particle = 490.0;
@@ -97,7 +99,10 @@ void printCost(const CaseDefinition& d, const ParticleCounts& counts, double sup
               neighbours, support);
   std::printf("memory\n  about %.0f MB: %.0f B per neighbour pair (geometry, stencil, matrix%s)"
               " + %.0f B per particle (state, last good state, L, M, solver vectors)\n",
-              bytes / 1e6, per_pair, ilut ? ", ILUT factors at the fill-factor cap" : "",
+              bytes / 1e6, per_pair,
+              ilut   ? ", ILUT factors at the fill-factor cap"
+              : ilu0 ? ", ILU(0) factors"
+                     : "",
               per_particle);
 }
 

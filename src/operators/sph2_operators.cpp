@@ -45,8 +45,13 @@ Eigen::Matrix3d momentMatrix3(const Geometry& g, const Sph2Geometry& s, std::siz
 } // namespace
 
 Sph2Geometry buildSph2Geometry(const Geometry& g, const Sph2Settings& settings) {
-  settings.validate();
   Sph2Geometry s;
+  rebuildSph2Geometry(s, g, settings);
+  return s;
+}
+
+void rebuildSph2Geometry(Sph2Geometry& s, const Geometry& g, const Sph2Settings& settings) {
+  settings.validate();
   s.settings = settings;
   const std::size_t n = g.particleCount();
   s.F_ij.resize(g.neighbours.pairCount());
@@ -75,7 +80,6 @@ Sph2Geometry buildSph2Geometry(const Geometry& g, const Sph2Settings& settings) 
     fallbacks += singular ? 1 : 0;
   }
   s.fallback_count = fallbacks;
-  return s;
 }
 
 Sph2Derivatives sph2Derivatives(const Geometry& g, const Sph2Geometry& s,

@@ -45,6 +45,8 @@ struct Sph2Geometry {
 };
 
 Sph2Geometry buildSph2Geometry(const Geometry& g, const Sph2Settings& settings = {});
+/// The same into existing storage (no reallocation when the counts do not grow).
+void rebuildSph2Geometry(Sph2Geometry& s, const Geometry& g, const Sph2Settings& settings = {});
 
 /// q_ij = (x_ij^2, y_ij^2, x_ij y_ij).
 inline Eigen::Vector3d quadraticMonomials(const Vec2& r) {

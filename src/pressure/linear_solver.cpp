@@ -1,5 +1,7 @@
 #include "pressure/linear_solver.hpp"
 
+#include "pressure/ilu0.hpp"
+
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/UmfPackSupport>
 
@@ -97,6 +99,8 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& setti
   case LinearSolverKind::BicgstabIlut:
     return std::make_unique<EigenBicgstab<Eigen::IncompleteLUT<double, int>>>(settings,
                                                                                "bicgstab_ilut");
+  case LinearSolverKind::BicgstabIlu0:
+    return std::make_unique<EigenBicgstab<Ilu0Preconditioner>>(settings, "bicgstab_ilu0");
   case LinearSolverKind::BicgstabDiagonal:
     return std::make_unique<EigenBicgstab<Eigen::DiagonalPreconditioner<double>>>(
         settings, "bicgstab_diagonal");

@@ -31,7 +31,7 @@ public:
   virtual std::string name() const = 0;
 };
 
-/// Eigen BiCGSTAB with IncompleteLUT or a diagonal preconditioner, or SuiteSparse UMFPACK.
+/// Eigen BiCGSTAB with ILU(0), IncompleteLUT or a diagonal preconditioner, or UMFPACK.
 std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& settings);
 
 } // namespace isph2

@@ -54,11 +54,49 @@ void assignRoles(const Geometry& g, const PpeInputs& in, PpeSystem& s) {
 
 namespace {
 
-using Triplets = std::vector<Eigen::Triplet<double, int>>;
+/// The entries of one matrix row, written into its slots of PpeSystem's scratch arrays in
+/// the order the row's terms are summed; merged by column afterwards.
+struct RowEntries {
+  int* column;
+  double* value;
+  std::size_t count = 0;
+  void add(int col, double v) {
+    column[count] = col;
+    value[count] = v;
+    ++count;
+  }
+  /// Stable sort by column, then duplicates summed in insertion order: the same sums, in
+  /// the same order, as Eigen's setFromTriplets (results do not change by a bit).
+  std::size_t merge() {
+    for (std::size_t a = 1; a < count; ++a) {
+      const int c = column[a];
+      const double v = value[a];
+      std::size_t b = a;
+      for (; b > 0 && column[b - 1] > c; --b) {
+        column[b] = column[b - 1];
+        value[b] = value[b - 1];
+      }
+      column[b] = c;
+      value[b] = v;
+    }
+    std::size_t out = 0;
+    for (std::size_t a = 0; a < count; ++a) {
+      if (out > 0 && column[out - 1] == column[a]) {
+        value[out - 1] += value[a];
+      } else {
+        column[out] = column[a];
+        value[out] = value[a];
+        ++out;
+      }
+    }
+    return out;
+  }
+};
 
 /// -lap p_i = -source_i with lap p_i = sum_j c_ij (p_j - p_i); dummies map to their wall.
-void fluidRow(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
-              const PpeSystem& s, std::size_t i, double source, int row, Triplets& triplets,
+/// Returns -1, or a dummy neighbour that has no wall particle.
+std::int64_t fluidRow(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
+              const PpeSystem& s, std::size_t i, double source, int row, RowEntries& entries,
               double& rhs) {
   double diagonal = 0.0;
   rhs = -source;
@@ -70,26 +108,26 @@ void fluidRow(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
     if (s.role[j] == PpeRole::Mirrored) {
       const std::int64_t w = in.mirror[j];
       if (w < 0)
-        throw std::logic_error("assemblePpe: dummy particle " + std::to_string(j) +
-                               " has no wall particle");
+        return static_cast<std::int64_t>(j);
       rhs += c * hydrostaticOffset(in, j, static_cast<std::size_t>(w));
       target = static_cast<std::size_t>(w);
     }
     if (s.role[target] == PpeRole::Unknown)
-      triplets.emplace_back(row, static_cast<int>(s.row_of[target]), -c);
+      entries.add(static_cast<int>(s.row_of[target]), -c);
   }
-  triplets.emplace_back(row, row, diagonal);
+  entries.add(row, diagonal);
+  return -1;
 }
 
 /// p_w - sum_f a_wf p_f = sum_f a_wf rho0 g . (r_w - r_f), a_wf = w_wf / sum_f w_wf.
 void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::size_t i, int row,
-             Triplets& triplets, double& rhs) {
+             RowEntries& entries, double& rhs) {
   double weight = 0.0;
   for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k)
     if (in.kind[g.neighbours.indices[k]] == Kind::Fluid)
       weight += g.w_ij[k];
   rhs = 0.0;
-  triplets.emplace_back(row, row, 1.0);
+  entries.add(row, 1.0);
   if (!(weight > 0.0))
     return; // fluid only at the edge of the support: p = 0
   double approach = 0.0;
@@ -109,9 +147,61 @@ void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::si
     if (!in.velocity.empty() && !in.wall_normal.empty() && in.free_surface[f])
       approach += a * approachPressure(in, i, f, g.r_ij[k]);
     if (s.role[f] == PpeRole::Unknown)
-      triplets.emplace_back(row, static_cast<int>(s.row_of[f]), -a);
+      entries.add(static_cast<int>(s.row_of[f]), -a);
   }
   rhs += approach;
+}
+
+/// Writes the rows (in parallel, each into its own slots: at most one entry per neighbour
+/// plus the diagonal) and packs them into A's compressed storage, which is reused from
+/// step to step: no triplet list, no sort of the whole matrix, no transposed copy.
+void assembleRows(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
+                  std::span<const double> source, PpeSystem& s) {
+  const auto rows = static_cast<std::ptrdiff_t>(s.particle_of.size());
+  auto& slot = s.scratch_slot;
+  slot.resize(static_cast<std::size_t>(rows) + 1);
+  slot[0] = 0;
+  for (std::ptrdiff_t r = 0; r < rows; ++r) {
+    const std::size_t i = s.particle_of[static_cast<std::size_t>(r)];
+    slot[r + 1] = slot[r] + g.neighbours.offsets[i + 1] - g.neighbours.offsets[i] + 1;
+  }
+  s.scratch_column.resize(slot[rows]);
+  s.scratch_value.resize(slot[rows]);
+  s.scratch_count.resize(static_cast<std::size_t>(rows));
+  std::int64_t orphan = -1; // a dummy without its wall particle (no throw inside OpenMP)
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t r = 0; r < rows; ++r) {
+    const std::size_t i = s.particle_of[static_cast<std::size_t>(r)];
+    RowEntries entries{s.scratch_column.data() + slot[r], s.scratch_value.data() + slot[r]};
+    if (in.kind[i] == Kind::Fluid) {
+      const std::int64_t dummy =
+          fluidRow(g, stencil, in, s, i, source[i], static_cast<int>(r), entries, s.b[r]);
+      if (dummy >= 0) {
+#pragma omp critical(isph2_ppe_orphan)
+        orphan = dummy;
+      }
+    } else {
+      wallRow(g, in, s, i, static_cast<int>(r), entries, s.b[r]);
+    }
+    s.scratch_count[static_cast<std::size_t>(r)] = entries.merge();
+  }
+  if (orphan >= 0)
+    throw std::logic_error("assemblePpe: dummy particle " + std::to_string(orphan) +
+                           " has no wall particle");
+  s.A.resize(rows, rows);
+  int* outer = s.A.outerIndexPtr();
+  outer[0] = 0;
+  for (std::ptrdiff_t r = 0; r < rows; ++r)
+    outer[r + 1] = outer[r] + static_cast<int>(s.scratch_count[static_cast<std::size_t>(r)]);
+  s.A.resizeNonZeros(outer[rows]);
+  int* inner = s.A.innerIndexPtr();
+  double* value = s.A.valuePtr();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t r = 0; r < rows; ++r)
+    for (int k = 0; k < outer[r + 1] - outer[r]; ++k) {
+      inner[outer[r] + k] = s.scratch_column[slot[r] + static_cast<std::size_t>(k)];
+      value[outer[r] + k] = s.scratch_value[slot[r] + static_cast<std::size_t>(k)];
+    }
 }
 
 /// With no Dirichlet condition anywhere (periodic box) the pressure is defined up to a
@@ -137,21 +227,8 @@ void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& 
   if (source.size() != g.particleCount() || in.kind.size() != g.particleCount())
     throw std::invalid_argument("assemblePpe: arrays do not match the particle count");
   assignRoles(g, in, s);
-  const auto rows = static_cast<Eigen::Index>(s.particle_of.size());
-  s.b.resize(rows);
-  Triplets triplets;
-  triplets.reserve(g.neighbours.pairCount() + static_cast<std::size_t>(rows));
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const std::size_t i = s.particle_of[static_cast<std::size_t>(r)];
-    const int row = static_cast<int>(r);
-    if (in.kind[i] == Kind::Fluid) {
-      fluidRow(g, stencil, in, s, i, source[i], row, triplets, s.b[r]);
-    } else {
-      wallRow(g, in, s, i, row, triplets, s.b[r]);
-    }
-  }
-  s.A.resize(rows, rows);
-  s.A.setFromTriplets(triplets.begin(), triplets.end()); // duplicates are summed
+  s.b.resize(static_cast<Eigen::Index>(s.particle_of.size()));
+  assembleRows(g, stencil, in, source, s);
   if (s.pinned)
     regulariseNullSpace(s);
 }

@@ -58,6 +58,13 @@ struct PpeSystem {
   /// No Dirichlet condition anywhere (periodic box): zero-mean source, a 1e-6 diagonal
   /// shift, and a zero-mean pressure.
   bool pinned = false;
+  // Scratch of the assembly, kept so that a time-stepping loop does not reallocate: per row
+  // its first slot (one per neighbour plus the diagonal), per slot a column and a value,
+  // per row its entry count after merging duplicate columns.
+  std::vector<std::size_t> scratch_slot;
+  std::vector<int> scratch_column;
+  std::vector<double> scratch_value;
+  std::vector<std::size_t> scratch_count;
 };
 
 /// Assembles A p = b for lap p = source (source per particle). Reuses `system`'s storage.

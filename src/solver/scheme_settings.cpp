@@ -22,8 +22,9 @@ constexpr EnumNames<PressureGradientForm, 2> gradient_forms{
 constexpr EnumNames<GradientKernel, 3> gradient_kernels{{{GradientKernel::Standard, "standard"},
                                                          {GradientKernel::Corrected, "corrected"},
                                                          {GradientKernel::Sph2, "sph2"}}};
-constexpr EnumNames<LinearSolverKind, 3> solvers{
+constexpr EnumNames<LinearSolverKind, 4> solvers{
     {{LinearSolverKind::BicgstabIlut, "bicgstab_ilut"},
+     {LinearSolverKind::BicgstabIlu0, "bicgstab_ilu0"},
      {LinearSolverKind::BicgstabDiagonal, "bicgstab_diagonal"},
      {LinearSolverKind::Umfpack, "umfpack"}}};
 constexpr EnumNames<ViscousLaplacian, 2> viscous_laplacians{

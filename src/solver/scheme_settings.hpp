@@ -19,7 +19,7 @@ enum class DivergenceForm { Standard, Corrected, NearSurface };
 enum class PressureGradientForm { Difference, Symmetric };
 /// Kernel gradient used by the difference-form pressure gradient (eq. 10).
 enum class GradientKernel { Standard, Corrected, Sph2 };
-enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack };
+enum class LinearSolverKind { BicgstabIlut, BicgstabIlu0, BicgstabDiagonal, Umfpack };
 /// Laplacian of velocity in the viscous term.
 enum class ViscousLaplacian { Sph2, Morris };
 
@@ -62,10 +62,11 @@ struct PpeSettings {
 };
 
 struct LinearSolverSettings {
-  /// Diagonal preconditioning by default: with the warm start it needs about 60 iterations
-  /// on a 10,000-particle rotating square but no factorisation, and solves in 1/7 of the
-  /// time of ILUT (fill 10, drop 1e-4) and 1/11 of UMFPACK (measured, README).
-  LinearSolverKind kind = LinearSolverKind::BicgstabDiagonal;
+  /// ILU(0) preconditioning by default: on the 5 mm dam break it needs 34 BiCGSTAB
+  /// iterations instead of the diagonal preconditioner's 177 and solves in 1/1.5 of its time
+  /// on one thread, 1/2 on two (bench/results/perf.md). ILUT (fill 10, drop 1e-4) needs 6
+  /// but its factorisation costs more than that saves; UMFPACK is slower still (README).
+  LinearSolverKind kind = LinearSolverKind::BicgstabIlu0;
   double tolerance = 1e-8; ///< relative residual |b - A x| / |b|
   int max_iterations = 2000;
   double ilut_drop_tolerance = 1e-4;

@@ -1,6 +1,7 @@
 #include "solver/simulation.hpp"
 
 #include "cases/scene_builder.hpp"
+#include "neighbours/neighbour_cache.hpp"
 #include "operators/basic_operators.hpp"
 #include "physics/momentum.hpp"
 #include "physics/piston.hpp"
@@ -70,6 +71,7 @@ struct Simulation::Impl {
   /// det L at or below which a particle is near the free surface; -1 when the case has no
   /// free surface (surface method none), where a low det L only means disorder.
   double near_surface_det;
+  NeighbourCache neighbour_cache; ///< one cell-list search serves several phases and steps
   Geometry geometry; ///< geometry of the positions the current phase works on
   Sph2Geometry sph2;
   PpeSystem ppe;
@@ -93,16 +95,17 @@ struct Simulation::Impl {
 
   // --- the phases of one step -------------------------------------------------------------
   void updateNeighbours(std::span<const Vec2> positions) {
-    NeighbourList list;
+    NeighbourList list = std::move(geometry.neighbours); // its storage, refilled
+    geometry.neighbours = NeighbourList{};                // valid (empty) should find throw
     {
       PhaseTimer t(diag.seconds.neighbours);
-      list = findNeighbours(positions, kernelSupport(kernel), def.periodic);
+      neighbour_cache.find(positions, kernelSupport(kernel), def.periodic, list);
     }
     PhaseTimer t(diag.seconds.geometry);
     rebuildGeometry(geometry, positions, next.volume, std::move(list), kernel, def.scheme.geometry,
                     def.periodic);
     if (sph2_needed)
-      sph2 = buildSph2Geometry(geometry, def.scheme.sph2);
+      rebuildSph2Geometry(sph2, geometry, def.scheme.sph2);
     diag.L_fallbacks = geometry.L_fallback_count;
     diag.M_fallbacks = sph2_needed ? sph2.fallback_count : 0;
   }
@@ -316,7 +319,9 @@ struct Simulation::Impl {
   std::vector<double> summationDensity(std::span<const double> mass) const {
     const double w0 = std::visit([](const auto& k) { return k.w(0.0); }, kernel);
     std::vector<double> rho(geometry.particleCount());
-    for (std::size_t i = 0; i < rho.size(); ++i) {
+    const auto n = static_cast<std::ptrdiff_t>(rho.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
       double sum = mass[i] * w0;
       for (std::size_t k = geometry.neighbours.offsets[i]; k < geometry.neighbours.offsets[i + 1];
            ++k)

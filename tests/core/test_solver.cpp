@@ -74,7 +74,7 @@ TEST_CASE("every linear-solver back-end solves the same PPE to its tolerance", "
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
   Eigen::VectorXd reference;
   for (auto kind : {LinearSolverKind::Umfpack, LinearSolverKind::BicgstabIlut,
-                    LinearSolverKind::BicgstabDiagonal}) {
+                    LinearSolverKind::BicgstabIlu0, LinearSolverKind::BicgstabDiagonal}) {
     LinearSolverSettings s;
     s.kind = kind;
     s.tolerance = 1e-10;

@@ -1,0 +1,39 @@
+// A Verlet list over the cell-list search: candidates within (1 + skin) radius of reference
+// positions, searched again only when some point has moved by more than (almost) half the
+// skin since. The two searches of a viscous step (at r^n and r*) and the steps of a slow
+// flow then share one cell-list search; each request filters the candidates to the exact
+// list, the same pairs in the same order as findNeighbours (results do not change by a bit).
+#pragma once
+
+#include "neighbours/neighbour_list.hpp"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace isph2 {
+
+class NeighbourCache {
+public:
+  /// skin: the candidates' extra radius as a fraction of the search radius.
+  explicit NeighbourCache(double skin = 0.3);
+
+  /// The neighbour list of `points` within `radius` into `out` (its storage is reused).
+  /// Periodic boxes are searched afresh every time (the images' rounding would differ).
+  void find(std::span<const Vec2> points, double radius, const Periodicity& periodic,
+            NeighbourList& out);
+
+  std::size_t searches() const { return searches_; } ///< cell-list searches so far
+  std::size_t requests() const { return requests_; }
+
+private:
+  bool stillValid(std::span<const Vec2> points, double radius) const;
+
+  double skin_;
+  double radius_ = 0.0;
+  NeighbourList candidates_;
+  std::vector<Vec2> reference_;
+  std::size_t searches_ = 0, requests_ = 0;
+};
+
+} // namespace isph2
