@@ -228,6 +228,12 @@ def section_memory(a):
                 args + ["--set", "resolution.dx=0.04"])
     big = run(a.bin, SOLITARY, os.path.join(a.out, "memory_big"), args)
     per = 1024 * (big["rss_kb"] - small["rss_kb"]) / (big["particles"] - small["particles"])
+    say(f"- peak RSS {big['rss_kb'] / 1024:.0f} MB at {big['particles']} particles, "
+        f"{small['rss_kb'] / 1024:.0f} MB at {small['particles']} (dx 4 cm, the baseline: "
+        f"program, libraries, buffers)")
+    say(f"- per particle: {per:.0f} B = {per / 1024:.2f} KB (target <= {TARGET_KB} KB: "
+        f"{'met' if per / 1024 <= TARGET_KB else 'MISSED'}); includes the pressure matrix, its "
+        f"preconditioner, the solver's vectors and the output buffers")
     if a.compare:
         old_small = run(a.compare, SOLITARY, os.path.join(a.out, "memory_small_old"),
                         args + ["--set", "resolution.dx=0.04"])
@@ -236,13 +242,9 @@ def section_memory(a):
             old_big["particles"] - old_small["particles"])
         say(f"- before ({a.compare}): {old_big['rss_kb'] / 1024:.0f} MB, {old_per:.0f} B per "
             f"particle")
-    say(f"- peak RSS {big['rss_kb'] / 1024:.0f} MB at {big['particles']} particles, "
-        f"{small['rss_kb'] / 1024:.0f} MB at {small['particles']} (dx 4 cm, the baseline: "
-        f"program, libraries, buffers)")
-    say(f"- per particle: {per:.0f} B = {per / 1024:.2f} KB (target <= {TARGET_KB} KB: "
-        f"{'met' if per / 1024 <= TARGET_KB else 'MISSED'}); includes the pressure matrix, its "
-        f"preconditioner, the solver's vectors and the output buffers")
-    say(f"- PPE: {big['iterations']:.0f} iterations per step")
+    say(f"- PPE: {big['iterations']:.0f} iterations per step (0: the hydrostatic start already "
+        f"solves it from the warm start; the matrix and its ILU(0) factor are built all the "
+        f"same, the solver's work vectors maybe not)")
     # The pressure matrix and its preconditioner, counted from the code (src/pressure): per
     # unknown row about k + 1 entries (k neighbours, duplicates of mirrored dummies merged).
     info = subprocess.run([a.bin, "info", SOLITARY], stdout=subprocess.PIPE, text=True).stdout
@@ -261,8 +263,7 @@ def section_memory(a):
 
 def compare_diagnostics(old, new):
     """'bitwise' or the largest relative difference of the physical diagnostics columns."""
-    cols = ["kinetic_energy", "potential_energy", "max_speed", "surface_particles",
-            "ppe_iterations"]
+    cols = ["kinetic_energy", "potential_energy", "max_speed", "surface_particles"]
     worst, where = 0.0, ""
     for ro, rn in zip(old["rows"], new["rows"]):
         for c in cols:

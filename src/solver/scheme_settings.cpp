@@ -24,9 +24,9 @@ constexpr EnumNames<GradientKernel, 3> gradient_kernels{{{GradientKernel::Standa
                                                          {GradientKernel::Sph2, "sph2"}}};
 constexpr EnumNames<LinearSolverKind, 4> solvers{
     {{LinearSolverKind::BicgstabIlut, "bicgstab_ilut"},
-     {LinearSolverKind::BicgstabIlu0, "bicgstab_ilu0"},
      {LinearSolverKind::BicgstabDiagonal, "bicgstab_diagonal"},
-     {LinearSolverKind::Umfpack, "umfpack"}}};
+     {LinearSolverKind::Umfpack, "umfpack"},
+     {LinearSolverKind::BicgstabIlu0, "bicgstab_ilu0"}}};
 constexpr EnumNames<ViscousLaplacian, 2> viscous_laplacians{
     {{ViscousLaplacian::Sph2, "sph2"}, {ViscousLaplacian::Morris, "morris"}}};
 

@@ -19,7 +19,8 @@ enum class DivergenceForm { Standard, Corrected, NearSurface };
 enum class PressureGradientForm { Difference, Symmetric };
 /// Kernel gradient used by the difference-form pressure gradient (eq. 10).
 enum class GradientKernel { Standard, Corrected, Sph2 };
-enum class LinearSolverKind { BicgstabIlut, BicgstabIlu0, BicgstabDiagonal, Umfpack };
+/// New kinds go last: the ParaView filter (vtkISPH2Step) numbers them in this order.
+enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack, BicgstabIlu0 };
 /// Laplacian of velocity in the viscous term.
 enum class ViscousLaplacian { Sph2, Morris };
 
@@ -63,9 +64,11 @@ struct PpeSettings {
 
 struct LinearSolverSettings {
   /// ILU(0) preconditioning by default: on the 5 mm dam break it needs 34 BiCGSTAB
-  /// iterations instead of the diagonal preconditioner's 177 and solves in 1/1.5 of its time
-  /// on one thread, 1/2 on two (bench/results/perf.md). ILUT (fill 10, drop 1e-4) needs 6
-  /// but its factorisation costs more than that saves; UMFPACK is slower still (README).
+  /// iterations instead of the diagonal preconditioner's 174 and makes the step 1.6x faster
+  /// on one thread, 1.8x on two (bench/results/perf.md). On the 40,000-particle rotating
+  /// square the diagonal one is faster (1.26x): ILU(0)'s serial triangular solves cost more
+  /// there than its fewer iterations save. ILUT (fill 10, drop 1e-4) needs 6 iterations but
+  /// its factorisation costs more than that saves; UMFPACK is slower still (README).
   LinearSolverKind kind = LinearSolverKind::BicgstabIlu0;
   double tolerance = 1e-8; ///< relative residual |b - A x| / |b|
   int max_iterations = 2000;

@@ -133,9 +133,10 @@ public:
   ///@}
 
   ///@{
-  /// PPE solver: -1 case, 0 bicgstab_ilut, 1 bicgstab_diagonal, 2 umfpack (solver.type).
+  /// PPE solver: -1 case, 0 bicgstab_ilut, 1 bicgstab_diagonal, 2 umfpack, 3 bicgstab_ilu0
+  /// (solver.type).
   /// Default -1.
-  vtkSetClampMacro(LinearSolver, int, FROM_CASE, 2);
+  vtkSetClampMacro(LinearSolver, int, FROM_CASE, 3);
   vtkGetMacro(LinearSolver, int);
   const char* GetLinearSolverAsString();
   ///@}

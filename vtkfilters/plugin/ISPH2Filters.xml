@@ -188,6 +188,7 @@
           <Entry value="0" text="bicgstab_ilut"/>
           <Entry value="1" text="bicgstab_diagonal"/>
           <Entry value="2" text="umfpack"/>
+          <Entry value="3" text="bicgstab_ilu0"/>
         </EnumerationDomain>
         <Documentation>PPE solver (solver.type); case keeps the case's choice.</Documentation>
       </IntVectorProperty>
