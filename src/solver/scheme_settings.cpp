@@ -22,10 +22,11 @@ constexpr EnumNames<PressureGradientForm, 2> gradient_forms{
 constexpr EnumNames<GradientKernel, 3> gradient_kernels{{{GradientKernel::Standard, "standard"},
                                                          {GradientKernel::Corrected, "corrected"},
                                                          {GradientKernel::Sph2, "sph2"}}};
-constexpr EnumNames<LinearSolverKind, 3> solvers{
+constexpr EnumNames<LinearSolverKind, 4> solvers{
     {{LinearSolverKind::BicgstabIlut, "bicgstab_ilut"},
      {LinearSolverKind::BicgstabDiagonal, "bicgstab_diagonal"},
-     {LinearSolverKind::Umfpack, "umfpack"}}};
+     {LinearSolverKind::Umfpack, "umfpack"},
+     {LinearSolverKind::BicgstabIlu0, "bicgstab_ilu0"}}};
 constexpr EnumNames<ViscousLaplacian, 2> viscous_laplacians{
     {{ViscousLaplacian::Sph2, "sph2"}, {ViscousLaplacian::Morris, "morris"}}};
 

@@ -19,7 +19,8 @@ enum class DivergenceForm { Standard, Corrected, NearSurface };
 enum class PressureGradientForm { Difference, Symmetric };
 /// Kernel gradient used by the difference-form pressure gradient (eq. 10).
 enum class GradientKernel { Standard, Corrected, Sph2 };
-enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack };
+/// New kinds go last: the ParaView filter (vtkISPH2Step) numbers them in this order.
+enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack, BicgstabIlu0 };
 /// Laplacian of velocity in the viscous term.
 enum class ViscousLaplacian { Sph2, Morris };
 
@@ -62,10 +63,13 @@ struct PpeSettings {
 };
 
 struct LinearSolverSettings {
-  /// Diagonal preconditioning by default: with the warm start it needs about 60 iterations
-  /// on a 10,000-particle rotating square but no factorisation, and solves in 1/7 of the
-  /// time of ILUT (fill 10, drop 1e-4) and 1/11 of UMFPACK (measured, README).
-  LinearSolverKind kind = LinearSolverKind::BicgstabDiagonal;
+  /// ILU(0) preconditioning by default: on the 5 mm dam break it needs 34 BiCGSTAB
+  /// iterations instead of the diagonal preconditioner's 174 and makes the step 1.6x faster
+  /// on one thread, 1.8x on two (bench/results/perf.md). On the 40,000-particle rotating
+  /// square the diagonal one is faster (1.26x): ILU(0)'s serial triangular solves cost more
+  /// there than its fewer iterations save. ILUT (fill 10, drop 1e-4) needs 6 iterations but
+  /// its factorisation costs more than that saves; UMFPACK is slower still (README).
+  LinearSolverKind kind = LinearSolverKind::BicgstabIlu0;
   double tolerance = 1e-8; ///< relative residual |b - A x| / |b|
   int max_iterations = 2000;
   double ilut_drop_tolerance = 1e-4;
