@@ -6,7 +6,8 @@ Usage:
       --run conventional=out-sw-conv --out out/plots_solitary
 
 Each --run is LABEL=DIR, DIR an output folder of `build/bin/isph2 run` (case.toml,
-observables.csv, diagnostics.csv). Writes, as PNG (matplotlib, Agg):
+observables.csv, diagnostics.csv). --until T uses every run only up to t = T (for figures
+from before a run broke down). Writes, as PNG (matplotlib, Agg):
   solitary_gauges.png  free-surface elevation at each gauge against the Goring/Boussinesq
                        theory H sech^2(k (x - c t + lambda))
   solitary_crest.png   crest height H(x)/H0 along the flume (crest tracking and gauge maxima)
@@ -43,8 +44,16 @@ def read_csv(path):
     return cols
 
 
+def cut(cols, until):
+    """The rows with time <= until (all rows for until None)."""
+    if until is None:
+        return cols
+    keep = [i for i, t in enumerate(cols["time"]) if t <= until + 1e-9]
+    return {name: [v[i] for i in keep] for name, v in cols.items()}
+
+
 class Run:
-    def __init__(self, label, folder):
+    def __init__(self, label, folder, until=None):
         self.label, self.folder = label, folder
         with open(os.path.join(folder, "case.toml"), "rb") as f:
             case = tomllib.load(f)
@@ -62,8 +71,8 @@ class Run:
         self.dx = case["resolution"]["dx"]
         self.dt = case["time"]["dt"]
         self.scheme = case.get("scheme", {}).get("preset", "isph2")
-        self.obs = read_csv(os.path.join(folder, "observables.csv"))
-        self.diag = read_csv(os.path.join(folder, "diagnostics.csv"))
+        self.obs = cut(read_csv(os.path.join(folder, "observables.csv")), until)
+        self.diag = cut(read_csv(os.path.join(folder, "diagnostics.csv")), until)
         self.gauges = [float(n[len("eta_x"):]) for n in self.obs if n.startswith("eta_x")]
 
 
@@ -261,13 +270,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--run", action="append", required=True, metavar="LABEL=DIR")
     ap.add_argument("--out", default="out/plots_solitary")
+    ap.add_argument("--until", type=float, metavar="T",
+                    help="use each run only up to t = T [s], e.g. before a breakdown")
     args = ap.parse_args()
     runs = []
     for spec in args.run:
         if "=" not in spec:
             sys.exit(f"plot_solitary.py: --run {spec}: expected LABEL=DIR")
         label, folder = spec.split("=", 1)
-        runs.append(Run(label, folder))
+        runs.append(Run(label, folder, args.until))
     os.makedirs(args.out, exist_ok=True)
     lines = []
     for run in runs:
