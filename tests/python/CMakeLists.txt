@@ -14,6 +14,11 @@ add_test(NAME "python: import isph2 (pvbatch)"
          COMMAND "${_launch}/isph2-pvbatch" "${_here}/test_import.py")
 add_test(NAME "python: import isph2 (python3)"
          COMMAND "${_launch}/isph2-python" "${_here}/test_import.py")
+# The case-loader's bad-input table (tests/cases/bad_inputs.txt) through import isph2.
+add_test(NAME "python: every case-loader bad input is a VTK error (pvpython)"
+         COMMAND "${_launch}/isph2-pvpython" "${_here}/test_bad_case_inputs.py"
+                 "${PROJECT_SOURCE_DIR}/tests/cases/bad_inputs.txt"
+                 "${PROJECT_SOURCE_DIR}/cases/hydrostatic.toml" "${_out}/bad_case_inputs")
 add_test(NAME "python: XML defaults match C++ defaults"
          COMMAND "${_launch}/isph2-python" "${_here}/test_xml_defaults.py")
 

@@ -9,6 +9,7 @@ add_executable(isph2_vtk_tests
   test_derivatives.cpp
   test_bad_input.cpp
   test_source.cpp
+  test_case_bad_inputs.cpp
   test_step.cpp
   test_state_bad_input.cpp
   test_pressure_visualiser.cpp)
@@ -16,6 +17,8 @@ add_executable(isph2_vtk_tests
 target_link_libraries(isph2_vtk_tests PRIVATE ISPH2::Filters ISPH2::core VTK::CommonCore
                                               VTK::CommonDataModel VTK::CommonExecutionModel
                                               Catch2::Catch2)
+# The bad-input table and its reader are shared with the case-loader tests.
+target_include_directories(isph2_vtk_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/cases")
 target_compile_definitions(isph2_vtk_tests PRIVATE
                            "ISPH2_TEST_CASES_DIR=\"${PROJECT_SOURCE_DIR}/cases\"")
 catch_discover_tests(isph2_vtk_tests TEST_PREFIX "vtk: ")

@@ -86,7 +86,13 @@ TEST_CASE("source: bad case files are errors with the core's message, not crashe
 
   vtkNew<vtkISPH2Source> missing;
   missing->SetCaseFile("/nonexistent/case.toml");
-  CHECK_THAT(run(missing)->last, Catch::Contains("no such case file"));
+  CHECK_THAT(run(missing)->last,
+             Catch::Contains("/nonexistent/case.toml: cannot open the case file"));
+
+  vtkNew<vtkISPH2Source> unknownScene;
+  unknownScene->SetCaseFile("no_such_scene");
+  CHECK_THAT(run(unknownScene)->last,
+             Catch::Contains("no_such_scene: no such case file or built-in scene"));
 
   auto unknown = hydrostaticSource(0.05);
   unknown->AddSetting("resolution.nope=1");

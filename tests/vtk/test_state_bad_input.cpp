@@ -68,7 +68,8 @@ TEST_CASE("step bad input: no case, a bad case file, a bad setting", "[vtk][step
   auto noCase = goodState();
   noCase->GetFieldData()->RemoveArray("case_toml");
   CHECK_THAT(stepError(noCase), Catch::Contains("no case"));
-  CHECK_THAT(stepError(noCase, "/nonexistent.toml"), Catch::Contains("no such case file"));
+  CHECK_THAT(stepError(noCase, "/nonexistent.toml"), Catch::Contains("cannot open the case file"));
+  CHECK_THAT(stepError(noCase, "no_such_scene"), Catch::Contains("no such case file"));
   // The lattice of another case: its array sizes are fine, so this one runs.
   vtkNew<vtkISPH2Step> st;
   st->SetInputData(noCase);

@@ -297,8 +297,12 @@ std::string ResolveCasePath(const std::string& name)
     return name;
   }
   const bool bare = name.find('/') == std::string::npos && fs::path(name).extension().empty();
+  if (!bare)
+  {
+    return name; // the loader's message says why it cannot be read
+  }
   const fs::path builtin = fs::path(ISPH2_CASES_DIR) / (name + ".toml");
-  return bare && fs::is_regular_file(builtin, ec) ? builtin.string() : std::string();
+  return fs::is_regular_file(builtin, ec) ? builtin.string() : std::string();
 }
 
 std::size_t StateBytes(const isph2::ParticleSet& s)

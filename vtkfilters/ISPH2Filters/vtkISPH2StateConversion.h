@@ -44,8 +44,10 @@ std::string ReadState(vtkPolyData* input, isph2::ParticleSet& state);
 /// The effective case TOML stored by WriteCaseFieldData, or "" when there is none.
 std::string ReadCaseToml(vtkPolyData* input);
 
-/// A case file path: `name` itself when it names a file, else, for a bare scene name such
-/// as "hydrostatic", the file cases/<name>.toml of the source tree; "" when neither exists.
+/// A case file path: `name` itself when it names a file or is not a bare scene name (it has
+/// a '/' or an extension; the core's loader then says what is wrong with it: missing, a
+/// directory, ...); for a bare scene name such as "hydrostatic", the file cases/<name>.toml
+/// of the source tree; "" when that does not exist.
 std::string ResolveCasePath(const std::string& name);
 
 /// Bytes held by a state's arrays (capacities), for the cache's memory report.
