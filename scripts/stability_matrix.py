@@ -100,7 +100,8 @@ def plan(quick):
     s["rotating_square"] = dict(
         file="cases/rotating_square.toml", title="Rotating square",
         note="1 m square, omega 1 rad/s, no walls. The paper's dx (5 mm, 40,000 particles, "
-             "30,000 steps of 1e-4 s to t = 3 s) is left out: about 1.5 h of CPU per scheme.",
+             "30,000 steps of 1e-4 s to t = 3 s) is left out: about an hour of CPU per scheme "
+             "at the 2.7 us per particle-step of the 40-across I-SPH(2) row.",
         rows=sweep_rows(1.0, None, end, quick, [(20, 3.0), (40, 3.0)]))
     s["dam_break"] = dict(
         file="cases/dam_break.toml", title="Dam break",
@@ -338,6 +339,8 @@ def main():
     ap.add_argument("--timeout", type=int, default=None)
     ap.add_argument("--only", nargs="+", default=None, help="sections to run")
     ap.add_argument("--list", action="store_true", help="print the runs, run nothing")
+    ap.add_argument("--note", default="", help="a sentence for the table's header (e.g. the "
+                    "wall time of earlier invocations whose cells came from the cache)")
     ap.add_argument("--results", default=None,
                     help="cell cache (JSON): finished cells are stored there and not run again "
                          "(default build/stability_cells[_quick].json; '' for none)")
@@ -429,7 +432,7 @@ def write_report(a, sections, results, seconds, cpu, partial, reused):
               rev, ", src/ modified" if dirty else "", total, seconds, reused, a.load_start,
               os.getloadavg()[0], os.cpu_count(), a.binary[:12],
               "; **incomplete: cells reading \"not run\" were not finished**" if partial else ""),
-             ""]
+             ""] + ([a.note, ""] if a.note else [])
     if a.quick:
         lines += ["*Quick mode: coarse and short (t = 1 s, long rows t = 3 s). The full matrix "
                   "is `scripts/stability_matrix.py`.*", ""]
