@@ -8,7 +8,7 @@ e.g. a crash). Each cell gives the run's CPU seconds (user + system, one OpenMP 
 Sections (each with both schemes, I-SPH(2) and conventional ISPH):
   rotating square  cases/rotating_square.toml
   dam break        cases/dam_break.toml (its [scheme] keys: alpha 0.01, negative-pressure
-                   clamp, min_stencil_dominance 0.9; one row without them)
+                   clamp; one row without them; min_stencil_dominance is 0.9 by default)
   sloshing         dam_break.toml's settings, a 1 m x 1 m tank and a step in the water
                    level (0.3 m on the left half, 0.1 m on the right) that sloshes to t = 10 s
   violent impact   a column twice the dam break's height hitting a wall 0.8 m away, and a
@@ -110,7 +110,7 @@ def plan(quick):
         rows=sweep_rows(0.4, None if quick else 0.005, end, quick, [(20, 3.0), (40, 3.0)]))
     s["dam_break"]["rows"].insert(
         1, ("scheme keys", "without the keys of the case file's [scheme] table (each preset's "
-                           "alpha, clamp and dominance; shifting kept)",
+                           "alpha and clamp; shifting kept)",
             {"resolution.dx": 0.04, "@strip_scheme": True}, end))
     s["sloshing"] = dict(
         file="cases/dam_break.toml", title="Sloshing",
