@@ -48,7 +48,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
                   "surface_jump_min", "surface", "shifting"}},
       {"scheme.surface",
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
-      {"scheme.shifting", {"enabled", "coefficient", "max_fraction"}},
+      {"scheme.shifting", {"enabled", "coefficient", "max_fraction", "reference_speed"}},
       {"solver", {"type", "tolerance", "max_iterations", "ilut_drop_tolerance",
                   "ilut_fill_factor", "warm_start", "fail_on_no_convergence"}},
       {"output", {"interval", "diagnostics_interval", "checkpoint_interval"}},
@@ -381,6 +381,7 @@ void readScheme(const Reader& r, const table& root, CaseDefinition& d) {
     r.read(*t, "scheme.shifting", "enabled", c.shifting.enabled);
     r.read(*t, "scheme.shifting", "coefficient", c.shifting.coefficient);
     r.read(*t, "scheme.shifting", "max_fraction", c.shifting.max_fraction);
+    r.read(*t, "scheme.shifting", "reference_speed", c.shifting.reference_speed);
   }
 }
 

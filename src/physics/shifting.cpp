@@ -60,7 +60,7 @@ ShiftReport shiftParticles(const Geometry& g, const ShiftingSettings& s, double 
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     if (kind[i] != Kind::Fluid)
       continue;
-    const double D = s.coefficient * g.h * velocity[i].norm() * dt;
+    const double D = s.coefficient * g.h * std::max(velocity[i].norm(), s.reference_speed) * dt;
     Vec2 d = D * fickianShift(g, static_cast<std::size_t>(i), w_dx);
     if (nearSurface(g, free_surface, static_cast<std::size_t>(i))) {
       const Vec2 normal = surfaceNormal(g, static_cast<std::size_t>(i));

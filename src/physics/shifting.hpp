@@ -15,7 +15,7 @@ struct ShiftReport {
   double max_shift = 0.0;  ///< largest |dr| [m]
 };
 
-/// Fickian shift dr_i = -D sum_j V_j [1 + 0.2 (w_ij / w(dx))^4] grad w_ij, D = A h |v_i| dt,
+/// Fickian shift dr_i = -D sum_j V_j [1 + 0.2 (w_ij / w(dx))^4] grad w_ij, D = A h max(|v_i|, U_ref) dt,
 /// projected on the tangent (I - n n^T) at surface particles and at fluid particles with a
 /// surface neighbour, capped at max_fraction dx. Velocity and pressure are corrected by
 /// phi + grad phi . dr (corrected gradient), limited to the range of phi over

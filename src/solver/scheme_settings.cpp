@@ -85,6 +85,8 @@ void ShiftingSettings::validate() const {
     fail("scheme.shifting.coefficient", coefficient, "must be in [0, 100]");
   if (!(max_fraction > 0.0 && max_fraction <= 0.5))
     fail("scheme.shifting.max_fraction", max_fraction, "must be in (0, 0.5]");
+  if (!(reference_speed >= 0.0) || !std::isfinite(reference_speed))
+    fail("scheme.shifting.reference_speed", reference_speed, "must be finite and non-negative");
 }
 
 void XsphSettings::validate() const {

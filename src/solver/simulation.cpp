@@ -331,20 +331,25 @@ struct Simulation::Impl {
     return rho;
   }
 
-  /// The summation density of a fully supported fluid particle at t = 0 (the largest one):
-  /// the reference of the density-invariance term, so that a lattice is at rest.
-  double referenceDensity() {
+  /// The summation density of a fully supported particle on the case's lattice (spacing dx,
+  /// mass rho0 dx^2): the reference of the density-invariance term, so that a lattice is at
+  /// rest. Taken from the lattice, not from the particles at t = 0: with a disordered start
+  /// their largest kernel sum is an outlier (about 5 % above the lattice's at +-0.25 dx), and
+  /// every other particle then read as expanded (the conventional hydrostatic tank with
+  /// initial.disorder = 0.25 stopped at step 1 at 8.7 m/s).
+  double referenceDensity() const {
     if (def.scheme.ppe.alpha <= 0.0)
       return def.physics.density;
-    next = state;
-    updateNeighbours(next.position);
-    const std::vector<double> rho = summationDensity(next.mass);
-    double best = 0.0;
-    for (std::size_t i = 0; i < rho.size(); ++i)
-      if (state.kind[i] == Kind::Fluid)
-        best = std::max(best, rho[i]);
-    diag = StepDiagnostics{};
-    return best;
+    const double dx = def.dx, support = kernelSupport(kernel);
+    const int reach = static_cast<int>(std::ceil(support / dx));
+    double sum = 0.0;
+    for (int a = -reach; a <= reach; ++a)
+      for (int b = -reach; b <= reach; ++b) {
+        const double r = dx * std::hypot(a, b);
+        if (r < support)
+          sum += std::visit([r](const auto& k) { return k.w(r); }, kernel);
+      }
+    return def.physics.density * dx * dx * sum;
   }
 
   const StepDiagnostics& step() {

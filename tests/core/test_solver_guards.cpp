@@ -58,3 +58,67 @@ TEST_CASE("clamp_negative_pressure sets exactly the negative pressures of the so
   }
   CHECK(negative > p.size() / 2); // the rotating square's pressure is suction inside
 }
+
+TEST_CASE("the density-invariance reference is the lattice's kernel sum, whatever the start",
+          "[solver]") {
+  CaseDefinition d;
+  d.name = "reference density test";
+  d.dx = 0.02;
+  d.tank = Tank{0.4, 0.4};
+  d.fluid.push_back({Vec2::Zero(), Vec2(0.4, 0.3)});
+  d.domain_lo = Vec2(-0.1, -0.1);
+  d.domain_hi = Vec2(0.5, 0.8);
+  d.physics.gravity = Vec2(0.0, -9.81);
+  d.time.dt = 1e-3;
+  d.scheme.ppe.alpha = 0.01;
+  // The kernel sum of a particle in the middle of the lattice, by brute force.
+  const ParticleSet lattice = buildParticles(d);
+  const Kernel kernel = makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx);
+  const Vec2 middle(0.21, 0.15); // a lattice site: (10 + 1/2) dx, (7 + 1/2) dx
+  double rho_middle = 0.0;
+  for (std::size_t i = 0; i < lattice.size(); ++i) {
+    const double r = (lattice.position[i] - middle).norm();
+    rho_middle += lattice.mass[i] * std::visit([r](const auto& k) { return k.w(r); }, kernel);
+  }
+  const double lattice_reference = Simulation(d, lattice).referenceDensity();
+  CHECK(lattice_reference == Approx(rho_middle).epsilon(1e-12));
+  // A disordered start has the same reference (its largest kernel sum is an outlier).
+  d.initial.disorder = 0.25;
+  CHECK(Simulation(d, buildParticles(d)).referenceDensity() == lattice_reference);
+}
+
+TEST_CASE("shifting.reference_speed shifts disordered water at rest; without it nothing moves",
+          "[solver][shifting]") {
+  CaseDefinition d;
+  d.name = "shifting floor test";
+  d.dx = 0.05;
+  d.fluid.push_back({Vec2::Zero(), Vec2(1.0, 1.0)});
+  d.periodic = Periodicity{true, true, Vec2::Zero(), Vec2(1.0, 1.0)};
+  d.domain_lo = Vec2::Zero();
+  d.domain_hi = Vec2(1.0, 1.0);
+  d.scheme.surface.method = SurfaceMethod::None;
+  d.scheme.shifting.enabled = true;
+  d.initial.disorder = 0.25;
+  d.time.dt = 1e-3;
+  const ParticleSet start = buildParticles(d);
+  // The closest pair, in spacings: disorder brings pairs together, shifting spreads them.
+  const auto closest = [&](const ParticleSet& p) {
+    double best = 1e300;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        best = std::min(best, d.periodic.minimumImage(p.position[i] - p.position[j]).norm());
+    return best / d.dx;
+  };
+  Simulation still(d, start);
+  for (int s = 0; s < 20; ++s)
+    still.step();
+  CHECK(closest(still.state()) == closest(start)); // D = A h |v| dt = 0 at rest
+
+  d.scheme.shifting.reference_speed = 0.5;
+  Simulation floored(d, start);
+  for (int s = 0; s < 20; ++s)
+    floored.step();
+  INFO("closest pair: start " << closest(start) << " dx, after 20 steps "
+                               << closest(floored.state()) << " dx");
+  CHECK(closest(floored.state()) > 1.2 * closest(start));
+}

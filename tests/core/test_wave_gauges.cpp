@@ -88,7 +88,20 @@ TEST_CASE("a coarse short flume: the Goring paddle follows its law and the crest
   d.probes.gauges = {2.0};
   d.domain_lo = Vec2(-0.2, -0.2);
   d.domain_hi = Vec2(5.2, 0.8);
-  Simulation sim(d, buildParticles(d));
+  const ParticleSet start = buildParticles(d);
+  Simulation sim(d, start);
+  // How far the piston particles themselves have moved since t = 0 (all by the same amount).
+  const auto pistonTravel = [&](const ParticleSet& p) {
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::Piston) {
+        const double dx = p.position[i].x() - start.position[i].x();
+        lo = std::min(lo, dx);
+        hi = std::max(hi, dx);
+      }
+    REQUIRE(hi - lo < 1e-12); // a rigid paddle
+    return hi;
+  };
   const auto columns = solitaryWaveColumns(d.probes);
   REQUIRE(columns[5] == "crest_x");
   std::vector<double> t, crest_x, crest_eta;
@@ -98,7 +111,10 @@ TEST_CASE("a coarse short flume: the Goring paddle follows its law and the crest
   while (sim.state().time < 3.2) {
     sim.step();
     const auto row = observeSolitaryWave(d, sim.state());
-    // The paddle is where the Goring law puts it: the piston particles moved with it.
+    // The paddle is where the Goring law puts it: the piston particles moved with it, and the
+    // observables report that position.
+    const double law = g.position(sim.state().time) - g.position(0.0);
+    REQUIRE(pistonTravel(sim.state()) == Approx(law).margin(1e-12));
     REQUIRE(row[1] == Approx(g.position(sim.state().time)).epsilon(1e-12));
     gauge_max = std::max(gauge_max, row[3]);
     t.push_back(row[0]);
