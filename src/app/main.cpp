@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
 
   CaseArguments run_args, info_args;
   std::optional<std::string> run_scheme, info_scheme;
-  std::optional<double> until;
+  std::optional<double> until, info_until;
   RunOptions run_options;
   CLI::App* run = app.add_subcommand("run", "Simulate a case and write its outputs");
   addCaseOptions(*run, run_args, run_scheme);
@@ -67,6 +67,9 @@ int main(int argc, char** argv) {
       "info", "Describe a case without running it: particle counts per kind, dt and its "
               "CFL/viscous/gravity limits, neighbours per particle, memory estimate");
   addCaseOptions(*info, info_args, info_scheme);
+  info->add_option("--until", info_until,
+                   "Describe the run to this simulated time [s] (replaces time.end), as run "
+                   "--until would make it");
   info->footer(kExitCodes);
 
   try {
@@ -82,6 +85,7 @@ int main(int argc, char** argv) {
       return runCommand(run_args, run_options);
     }
     info_args.overrides.scheme_preset = info_scheme;
+    info_args.overrides.until = info_until;
     return infoCommand(info_args);
   } catch (const CaseError& e) {
     std::cerr << "isph2: error: " << e.what() << "\n";

@@ -20,6 +20,8 @@ endforeach()
 add_test(NAME app:info_dam_break COMMAND $<TARGET_FILE:isph2> info ${cases}/dam_break.toml)
 set_tests_properties(app:info_dam_break PROPERTIES
                      PASS_REGULAR_EXPRESSION "fluid 6400.*CFL.*viscous.*gravity.*memory")
+add_test(NAME app:info_until COMMAND $<TARGET_FILE:isph2> info ${cases}/dam_break.toml --until 0.5)
+set_tests_properties(app:info_until PROPERTIES PASS_REGULAR_EXPRESSION "1000 steps to t = 0.5 s")
 
 add_test(NAME app:bad_case_file_exit_2
          COMMAND ${check} "-DARGS=info|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_unknown_key.toml"
