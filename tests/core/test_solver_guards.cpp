@@ -119,6 +119,6 @@ TEST_CASE("shifting.reference_speed shifts disordered water at rest; without it 
   for (int s = 0; s < 20; ++s)
     floored.step();
   INFO("closest pair: start " << closest(start) << " dx, after 20 steps "
-                               << closest(floored.state()) << " dx");
+                              << closest(floored.state()) << " dx");
   CHECK(closest(floored.state()) > 1.2 * closest(start));
 }
