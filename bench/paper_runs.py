@@ -9,7 +9,8 @@ Runs build/bin/isph2 (build first: sh scripts/build.sh) one after another and wr
 OUT/summary.md (also printed): per run, the end it reached, wall time, ms per step,
 ns per particle-step, and the share of each phase of the step (diagnostics.csv's s_* columns).
 Long: the 5 mm dam break takes about 10-20 min per scheme on this 2-core machine, the
-rotating square at dx = 0.02 about 5-25 min (depending on load).
+rotating square at dx = 0.02 about 5-25 min (depending on load); the 5 mm rotating squares
+(--only rotating_square_5mm_isph2 rotating_square_5mm_no_det) 1-2 h each.
 """
 import argparse
 import csv
@@ -44,7 +45,17 @@ RUNS = {
                                      ["--scheme", "conventional", "--set",
                                       "resolution.dx=0.02"],
                                      "rotating square, dx 2 cm, conventional ISPH"),
+    "rotating_square_5mm_isph2": ("cases/rotating_square.toml", ["--scheme", "isph2"],
+                                  "paper rotating square, dx 5 mm, I-SPH(2) (long)"),
+    "rotating_square_5mm_no_det": ("cases/rotating_square.toml",
+                                   ["--scheme", "isph2", "--set",
+                                    'scheme.surface.method="marrone"', "--until", "1.2"],
+                                   "paper rotating square, dx 5 mm, without the det L "
+                                   "criterion, to t = 1.2 s (long)"),
 }
+# Not in the default set: 40,000 particles and 10,000-30,000 steps of 1e-4 s, about 1-2 h of
+# wall time each on 2 threads (README); run them with --only.
+LONG = {"rotating_square_5mm_isph2", "rotating_square_5mm_no_det"}
 # Shorter runs of the other cases, for the cost per phase of each case and scheme.
 for _scheme in ("isph2", "conventional"):
     RUNS[f"hydrostatic_{_scheme}"] = ("cases/hydrostatic.toml",
@@ -128,7 +139,8 @@ def summarise(results):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--only", nargs="*", choices=sorted(RUNS), help="runs to do (default all)")
+    ap.add_argument("--only", nargs="*", choices=sorted(RUNS),
+                    help="runs to do (default all but the long 5 mm rotating squares)")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "paper_runs"))
     ap.add_argument("--set-all", action="append", default=[], metavar="SECTION.KEY=VALUE",
                     help="an override added to every run (e.g. time.end=1.0)")
@@ -142,7 +154,8 @@ def main():
         sys.exit(f"paper_runs: {ISPH2} not found; build first (sh scripts/build.sh)")
     extra = [x for s in a.set_all for x in ("--set", s)]
     os.makedirs(a.out, exist_ok=True)
-    results = [run_one(n, a.out, extra) for n in (a.only or list(RUNS))]
+    names = a.only or [n for n in RUNS if n not in LONG]
+    results = [run_one(n, a.out, extra) for n in names]
     text = summarise(results)
     with open(os.path.join(a.out, "summary.md"), "w") as f:
         f.write(text)
