@@ -86,8 +86,8 @@ struct ShiftingSettings {
   double max_fraction = 0.1;  ///< cap on |dr| as a fraction of dx
   /// Floor U_ref on the speed in D = A h max(|v_i|, U_ref) dt [choice; 0 = OPS as published].
   /// With |v_i| alone, water that comes to rest stops being shifted and keeps whatever
-  /// disorder it has; on disordered still water the free surface then goes unstable
-  /// (hydrostatic tank, initial.disorder = 0.25: stops at 0.8-1.6 s without a floor).
+  /// disorder it has: behind the solitary-wave paddle once it stops, where an oscillation then
+  /// grows at the water line (cases/solitary_wave.toml sets 0.1 m/s; README has the runs).
   double reference_speed = 0.0;
   void validate() const;
 };

@@ -334,9 +334,9 @@ struct Simulation::Impl {
   /// The summation density of a fully supported particle on the case's lattice (spacing dx,
   /// mass rho0 dx^2): the reference of the density-invariance term, so that a lattice is at
   /// rest. Taken from the lattice, not from the particles at t = 0: with a disordered start
-  /// their largest kernel sum is an outlier (about 5 % above the lattice's at +-0.25 dx), and
-  /// every other particle then read as expanded (the conventional hydrostatic tank with
-  /// initial.disorder = 0.25 stopped at step 1 at 8.7 m/s).
+  /// their largest kernel sum is an outlier (+26 % over the lattice's at +-0.25 dx in the
+  /// hydrostatic tank; their interior mean is +2.4 %), every other particle then read as
+  /// expanded, and that tank's water sank 6 cm in 0.3 s (I-SPH(2), alpha 0.01, shifting).
   double referenceDensity() const {
     if (def.scheme.ppe.alpha <= 0.0)
       return def.physics.density;
