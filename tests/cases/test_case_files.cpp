@@ -76,9 +76,9 @@ TEST_CASE("the paper's rotating square is as METHOD.md section 4 says", "[cases]
   CHECK(d.scheme.xsph.epsilon == 0.05);
   CHECK(d.dx == 0.005);
   CHECK(d.time.dt == 1e-4);
-  // Room for the corners (radius 0.71) and the arms that grow from them.
-  CHECK((d.domain_lo.array() < -1.0).all());
-  CHECK((d.domain_hi.array() > 1.0).all());
+  // Room for the corners' arms to t = 3 s: a tip flying straight on reaches (-1, 2).
+  CHECK((d.domain_lo.array() < -2.0).all());
+  CHECK((d.domain_hi.array() > 2.0).all());
 }
 
 TEST_CASE("Taylor-Green is periodic at Re = 100", "[cases]") {
