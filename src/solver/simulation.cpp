@@ -152,6 +152,8 @@ struct Simulation::Impl {
     next.det_L = geometry.det_L;
     next.lambda_min = geometry.lambda_min;
     diag.surface_particles = r.surface_count;
+    diag.detached_surface =
+        isph2::detachedSurfaceCount(geometry, next.free_surface, candidate, 1.5 * def.dx);
   }
 
   PpeInputs ppeInputs() const {

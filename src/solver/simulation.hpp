@@ -43,6 +43,9 @@ struct StepDiagnostics {
   double kinetic_energy = 0, potential_energy = 0, total_energy = 0; ///< per unit depth [J/m]
   double max_speed = 0;
   std::size_t surface_particles = 0;
+  /// Surface particles farther than 1.5 dx from every interior particle: rows peeled off
+  /// the surface, threads, drops (a diagnostic; no check acts on it).
+  std::size_t detached_surface = 0;
   int ppe_iterations = 0;
   double ppe_residual = 0;
   bool ppe_converged = true;

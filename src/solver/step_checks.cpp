@@ -153,7 +153,7 @@ std::optional<std::size_t> previousSurfaceCount(const ParticleSet& state) {
 
 std::vector<std::string> diagnosticsColumns() {
   return {"step",        "time",          "dt",           "kinetic_energy", "potential_energy",
-          "total_energy", "max_speed",    "surface_particles", "ppe_iterations", "ppe_residual",
+          "total_energy", "max_speed",    "surface_particles", "detached_surface", "ppe_iterations", "ppe_residual",
           "ppe_converged", "L_fallbacks", "M_fallbacks", "weak_ppe_rows",  "s_neighbours",   "s_geometry",
           "s_predict",   "s_surface",     "s_assemble",   "s_solve",        "s_correct",
           "s_shift",     "s_diagnostics", "s_total"};
@@ -169,6 +169,7 @@ std::vector<double> diagnosticsRow(const StepDiagnostics& d) {
           d.total_energy,
           d.max_speed,
           static_cast<double>(d.surface_particles),
+          static_cast<double>(d.detached_surface),
           static_cast<double>(d.ppe_iterations),
           d.ppe_residual,
           d.ppe_converged ? 1.0 : 0.0,

@@ -129,4 +129,25 @@ SurfaceResult detectFreeSurface(const Geometry& g, const SurfaceSettings& settin
   return r;
 }
 
+std::size_t detachedSurfaceCount(const Geometry& g, std::span<const std::uint8_t> free_surface,
+                                 std::span<const std::uint8_t> fluid, double distance) {
+  const std::size_t n = g.particleCount();
+  if (free_surface.size() != n || fluid.size() != n)
+    throw std::invalid_argument("detachedSurfaceCount: arrays do not match the particle count");
+  const double d2 = distance * distance;
+  std::size_t detached = 0;
+#pragma omp parallel for schedule(static) reduction(+ : detached)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+    if (!free_surface[i] || !fluid[i])
+      continue;
+    bool attached = false;
+    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1] && !attached; ++k) {
+      const std::uint32_t j = g.neighbours.indices[k];
+      attached = fluid[j] && !free_surface[j] && g.r_ij[k].squaredNorm() < d2;
+    }
+    detached += attached ? 0 : 1;
+  }
+  return detached;
+}
+
 } // namespace isph2

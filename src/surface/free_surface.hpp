@@ -53,4 +53,11 @@ Vec2 surfaceNormal(const Geometry& g, std::size_t i);
 SurfaceResult detectFreeSurface(const Geometry& g, const SurfaceSettings& settings,
                                 std::span<const std::uint8_t> candidate = {});
 
+/// Surface particles with no interior particle closer than `distance`: detached rows,
+/// threads and drops. A coherent surface has its second row about one spacing in, so with
+/// distance 1.5 dx the count stays near 0 until the surface comes apart. `fluid` (one per
+/// particle) says which particles count as interior when not flagged (walls do not).
+std::size_t detachedSurfaceCount(const Geometry& g, std::span<const std::uint8_t> free_surface,
+                                 std::span<const std::uint8_t> fluid, double distance);
+
 } // namespace isph2

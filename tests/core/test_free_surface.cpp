@@ -161,3 +161,27 @@ TEST_CASE("the candidate mask limits flags to fluid particles", "[surface]") {
   const SurfaceResult r = detectFreeSurface(g, {}, candidate);
   CHECK(r.surface_count == 0);
 }
+
+TEST_CASE("detached surface particles: a row peeled off a patch counts, the patch's own surface "
+          "does not",
+          "[surface]") {
+  Shape s = latticeShape(20, 10, 0.0, [](int, int) { return true; });
+  const std::size_t patch = s.points.size();
+  auto count = [&](const std::vector<Vec2>& points) {
+    const std::vector<double> volume(points.size(), dx * dx);
+    const Geometry g = buildGeometry(points, volume, makeKernel("wendland_c2", 1.3 * dx));
+    const SurfaceResult r = detectFreeSurface(g, {});
+    const std::vector<std::uint8_t> fluid(points.size(), 1);
+    return detachedSurfaceCount(g, r.free_surface, fluid, 1.5 * dx);
+  };
+  CHECK(count(s.points) == 0); // every outer particle has the second row one spacing in
+  // A row 2.5 dx above the top row: inside the kernel support, outside 1.5 dx of the interior.
+  for (int i = 2; i < 18; ++i)
+    s.points.emplace_back(i * dx, (9 + 2.5) * dx);
+  CHECK(count(s.points) == s.points.size() - patch);
+  // The same row 1 dx above the top row is the patch's new surface: the old top row is then
+  // interior below it, and nothing is detached.
+  for (std::size_t k = patch; k < s.points.size(); ++k)
+    s.points[k].y() = 10 * dx;
+  CHECK(count(s.points) == 0);
+}
