@@ -74,6 +74,7 @@ TEST_CASE("the paper's rotating square is as METHOD.md section 4 says", "[cases]
   CHECK(d.initial.omega == 1.0);
   CHECK(d.initial.pressure == InitialPressure::RotatingSquareSeries);
   CHECK(d.scheme.xsph.epsilon == 0.05);
+  CHECK(d.scheme.surface.det_surface == 0.6); // the paper's; higher peels the sides (case file)
   CHECK(d.dx == 0.005);
   CHECK(d.time.dt == 1e-4);
   // Room for the corners' arms to t = 3 s: a tip flying straight on reaches (-1, 2).

@@ -15,6 +15,22 @@ foreach(scheme isph2 conventional)
            COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/taylor_green.toml
                    ${out}/tg_${scheme} taylor_green --scheme ${scheme})
 endforeach()
+# The paper's rotating square at dx = 5 mm to t = 3 s (about an hour on 2 threads): kinetic
+# energy within 1 % and at most 2 % of the particles detached from the surface at any step.
+add_test(NAME validation_rotating_square_isph2
+         COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/rotating_square.toml
+                 ${out}/rotating_square_isph2 rotating_square)
+set_tests_properties(validation_rotating_square_isph2 PROPERTIES LABELS validation TIMEOUT 7200)
+# Fast (in CI): the same case at dx = 5 cm (400 particles) to t = 1 s, a few seconds. Its
+# surface must stay together: det L threshold 0.6 gives at most 16 detached particles (4 %) and
+# a kinetic energy drift of 1.8 %; 0.8 peels rows off the sides (104 detached, 26 %, by 1 s).
+add_test(NAME rotating_square_coarse_surface
+         COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/rotating_square.toml
+                 ${out}/rotating_square_coarse rotating_square --set resolution.dx=0.05
+                 --until 1.0 --ke-tolerance 0.03 --detached-fraction 0.10)
+# One thread: ctest -j2 runs another test beside it, and spinning OpenMP threads would fight.
+set_tests_properties(rotating_square_coarse_surface PROPERTIES TIMEOUT 300
+                     ENVIRONMENT OMP_NUM_THREADS=1)
 set_tests_properties(
   validation_hydrostatic_isph2 validation_hydrostatic_conventional
   validation_martin_moyce_isph2 validation_martin_moyce_conventional

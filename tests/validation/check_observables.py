@@ -11,6 +11,11 @@ KIND:
                  for T <= 3: prints the error at every reference point; passes when every
                  point is within 10 % (the scatter between published inviscid SPH runs)
   taylor_green   velocity error (RMS |v - v_exact| / U) <= 5 % at the end
+  rotating_square  kinetic energy within --ke-tolerance (fraction) of its first value and
+                 detached surface particles (diagnostics.csv) at most --detached-fraction of
+                 the fluid particles at every step: a square whose rows peel off keeps its
+                 kinetic energy (the peeled rows fly on at p = 0), so energy alone proves
+                 nothing
 The run itself must finish (exit code 0). Prints its figures; exit code 1 on a miss.
 """
 import argparse
@@ -18,6 +23,7 @@ import csv
 import os
 import subprocess
 import sys
+import tomllib
 
 
 def read_csv(path):
@@ -62,14 +68,39 @@ def check_taylor_green(rows):
     return last["velocity_error"] <= 0.05
 
 
+def fluid_particles(case_as_run):
+    """Fluid particles of the case as run: the fluid blocks' area over dx^2."""
+    with open(case_as_run, "rb") as f:
+        case = tomllib.load(f)
+    dx = case["resolution"]["dx"]
+    return round(sum(b["size"][0] * b["size"][1] for b in case["geometry"]["fluid"]) / dx**2)
+
+
+def check_rotating_square(rows, diagnostics, particles, ke_tolerance, detached_fraction):
+    ke0 = rows[0]["kinetic_energy"]
+    drift = max(abs(r["kinetic_energy"] / ke0 - 1.0) for r in rows)
+    worst = max(diagnostics, key=lambda r: r["detached_surface"])
+    share = worst["detached_surface"] / particles
+    last = rows[-1]
+    print(f"t = {last['time']:.3f} s: kinetic energy {last['kinetic_energy']:.4f} J/m "
+          f"(first {ke0:.4f}), largest drift {100 * drift:.3f} % (limit {100 * ke_tolerance:g} %); "
+          f"detached surface particles at most {int(worst['detached_surface'])} of {particles} "
+          f"({100 * share:.2f} %, t = {worst['time']:.3f} s; limit {100 * detached_fraction:g} %)")
+    return drift <= ke_tolerance and share <= detached_fraction
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("isph2")
     p.add_argument("case")
     p.add_argument("out")
-    p.add_argument("kind", choices=["hydrostatic", "martin_moyce", "taylor_green"])
+    p.add_argument("kind", choices=["hydrostatic", "martin_moyce", "taylor_green",
+                                    "rotating_square"])
     p.add_argument("--scheme", default="isph2")
     p.add_argument("--set", action="append", default=[])
+    p.add_argument("--until", help="simulated end time (isph2 run --until)")
+    p.add_argument("--ke-tolerance", type=float, default=0.01)
+    p.add_argument("--detached-fraction", type=float, default=0.02)
     p.add_argument("--reference", default=os.path.join(
         os.path.dirname(__file__), "..", "..", "..", "shared", "reference",
         "dam_break_martin_moyce_n2_surge_front.csv"))
@@ -77,6 +108,8 @@ def main():
     cmd = [a.isph2, "run", a.case, "--scheme", a.scheme, "--out", a.out]
     for s in a.set:
         cmd += ["--set", s]
+    if a.until:
+        cmd += ["--until", a.until]
     print(" ".join(cmd), flush=True)
     run = subprocess.run(cmd)
     rows = read_csv(os.path.join(a.out, "observables.csv"))
@@ -84,8 +117,12 @@ def main():
         ok = check_hydrostatic(rows)
     elif a.kind == "martin_moyce":
         ok = check_martin_moyce(rows, a.reference)
-    else:
+    elif a.kind == "taylor_green":
         ok = check_taylor_green(rows)
+    else:
+        ok = check_rotating_square(rows, read_csv(os.path.join(a.out, "diagnostics.csv")),
+                                   fluid_particles(os.path.join(a.out, "case.toml")),
+                                   a.ke_tolerance, a.detached_fraction)
     if run.returncode != 0:
         print(f"the run ended with exit code {run.returncode}")
     return 0 if ok and run.returncode == 0 else 1
