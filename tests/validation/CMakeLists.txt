@@ -15,11 +15,13 @@ foreach(scheme isph2 conventional)
            COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/taylor_green.toml
                    ${out}/tg_${scheme} taylor_green --scheme ${scheme})
 endforeach()
-# The paper's rotating square at dx = 5 mm to t = 3 s (about an hour on 2 threads): kinetic
-# energy within 1 % and at most 2 % of the particles detached from the surface at any step.
+# The paper's rotating square at dx = 5 mm to t = 3 s with the settings that get there (dt
+# 1e-3 s and shifting, the case file's header; about 10 min on 2 threads): kinetic energy
+# within 1 % and at most 2 % of the particles detached from the surface at any step.
 add_test(NAME validation_rotating_square_isph2
          COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/rotating_square.toml
-                 ${out}/rotating_square_isph2 rotating_square)
+                 ${out}/rotating_square_isph2 rotating_square --set time.dt=1e-3
+                 --set scheme.shifting.enabled=true)
 set_tests_properties(validation_rotating_square_isph2 PROPERTIES LABELS validation TIMEOUT 7200)
 # Fast (in CI): the same case at dx = 5 cm (400 particles) to t = 1 s, a few seconds. Its
 # surface must stay together: det L threshold 0.6 gives at most 16 detached particles (4 %) and
