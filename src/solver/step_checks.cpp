@@ -152,11 +152,11 @@ std::optional<std::size_t> previousSurfaceCount(const ParticleSet& state) {
 }
 
 std::vector<std::string> diagnosticsColumns() {
-  return {"step",        "time",          "dt",           "kinetic_energy", "potential_energy",
-          "total_energy", "max_speed",    "surface_particles", "detached_surface", "ppe_iterations", "ppe_residual",
-          "ppe_converged", "L_fallbacks", "M_fallbacks", "weak_ppe_rows",  "s_neighbours",   "s_geometry",
-          "s_predict",   "s_surface",     "s_assemble",   "s_solve",        "s_correct",
-          "s_shift",     "s_diagnostics", "s_total"};
+  return {"step", "time", "dt", "kinetic_energy", "potential_energy", "total_energy", "max_speed",
+          "surface_particles", "detached_surface", "ppe_iterations", "ppe_residual",
+          "ppe_converged", "L_fallbacks", "M_fallbacks", "weak_ppe_rows", "s_neighbours",
+          "s_geometry", "s_predict", "s_surface", "s_assemble", "s_solve", "s_correct", "s_shift",
+          "s_diagnostics", "s_total"};
 }
 
 std::vector<double> diagnosticsRow(const StepDiagnostics& d) {

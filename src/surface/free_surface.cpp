@@ -141,7 +141,8 @@ std::size_t detachedSurfaceCount(const Geometry& g, std::span<const std::uint8_t
     if (!free_surface[i] || !fluid[i])
       continue;
     bool attached = false;
-    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1] && !attached; ++k) {
+    const std::size_t end = g.neighbours.offsets[i + 1];
+    for (std::size_t k = g.neighbours.offsets[i]; k < end && !attached; ++k) {
       const std::uint32_t j = g.neighbours.indices[k];
       attached = fluid[j] && !free_surface[j] && g.r_ij[k].squaredNorm() < d2;
     }
