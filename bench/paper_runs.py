@@ -9,7 +9,8 @@ Runs build/bin/isph2 (build first: sh scripts/build.sh) one after another and wr
 OUT/summary.md (also printed): per run, the end it reached, wall time, ms per step,
 ns per particle-step, and the share of each phase of the step (diagnostics.csv's s_* columns).
 Long: the 5 mm dam break takes about 10-20 min per scheme on this 2-core machine, the
-rotating square at dx = 0.02 about 5-25 min (depending on load); the 5 mm rotating squares
+rotating square at dx = 0.02 about 5-25 min (depending on load), the 5 mm one with dt 1e-3 s and
+shifting about 10 min; the 5 mm rotating squares with the paper's dt 1e-4 s
 (--only rotating_square_5mm_isph2 rotating_square_5mm_no_det) 1-2 h each.
 """
 import argparse
@@ -47,6 +48,11 @@ RUNS = {
                                      "rotating square, dx 2 cm, conventional ISPH"),
     "rotating_square_5mm_isph2": ("cases/rotating_square.toml", ["--scheme", "isph2"],
                                   "paper rotating square, dx 5 mm, I-SPH(2) (long)"),
+    "rotating_square_5mm_dt1e-3_shifting": ("cases/rotating_square.toml",
+                                            ["--scheme", "isph2", "--set", "time.dt=1e-3",
+                                             "--set", "scheme.shifting.enabled=true"],
+                                            "paper rotating square, dx 5 mm, I-SPH(2) with "
+                                            "dt 1e-3 s and shifting (to t = 3 s, ~10 min)"),
     "rotating_square_5mm_no_det": ("cases/rotating_square.toml",
                                    ["--scheme", "isph2", "--set",
                                     'scheme.surface.method="marrone"', "--until", "1.2"],
@@ -100,7 +106,9 @@ def profile(out):
     total = sum(float(r["s_total"]) for r in rows)
     return {"steps": len(rows), "t_end": float(rows[-1]["time"]), "phase": sums, "total": total,
             "ke0": float(rows[0]["kinetic_energy"]), "ke1": float(rows[-1]["kinetic_energy"]),
-            "e0": float(rows[0]["total_energy"]), "e1": float(rows[-1]["total_energy"])}
+            "e0": float(rows[0]["total_energy"]), "e1": float(rows[-1]["total_energy"]),
+            # Rows peeled off the surface keep their energy: the energy columns need this one.
+            "detached": max(float(r.get("detached_surface", 0)) for r in rows)}
 
 
 def particle_count(out):
@@ -112,7 +120,8 @@ def particle_count(out):
 
 def summarise(results):
     lines = ["| run | outcome | steps | wall [s] | ms/step | ns/particle-step | "
-             "phases (% of step) | KE end/start | E end/start |", "|" + "---|" * 9]
+             "phases (% of step) | KE end/start | E end/start | most detached |",
+             "|" + "---|" * 10]
     for r in results:
         p = profile(r["out"])
         n = particle_count(r["out"])
@@ -127,10 +136,13 @@ def summarise(results):
             # A run from rest has no kinetic energy to compare with.
             ke = f"{p['ke1'] / p['ke0']:.4f}" if p["ke0"] > 0 else "(from rest)"
             e = f"{p['e1'] / p['e0']:.4f}" if p["e0"] else "-"
+            detached = f"{100 * p['detached'] / max(n, 1):.1f} %"
             lines.append(f"| {r['name']} ({n} particles) | {outcome} | {p['steps']} | "
-                         f"{r['wall']:.0f} | {ms:.1f} | {ns:.0f} | {shares} | {ke} | {e} |")
+                         f"{r['wall']:.0f} | {ms:.1f} | {ns:.0f} | {shares} | {ke} | {e} | "
+                         f"{detached} |")
         else:
-            lines.append(f"| {r['name']} | {outcome} | - | {r['wall']:.0f} | - | - | - | - | - |")
+            lines.append(f"| {r['name']} | {outcome} | - | {r['wall']:.0f} | - | - | - | - | - "
+                         "| - |")
     lines.append("")
     for r in results:
         lines.append(f"- {r['name']}: {r['what']}" + (f"; {r['failure']}" if r["failure"] else ""))
