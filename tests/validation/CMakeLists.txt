@@ -23,13 +23,14 @@ add_test(NAME validation_rotating_square_isph2
                  ${out}/rotating_square_isph2 rotating_square --set time.dt=1e-3
                  --set scheme.shifting.enabled=true)
 set_tests_properties(validation_rotating_square_isph2 PROPERTIES LABELS validation TIMEOUT 7200)
-# Fast (in CI): the same case at dx = 5 cm (400 particles) to t = 1 s, a few seconds. Its
-# surface must stay together: det L threshold 0.6 gives at most 16 detached particles (4 %) and
-# a kinetic energy drift of 1.8 %; 0.8 peels rows off the sides (104 detached, 26 %, by 1 s).
+# Fast (in CI): the same case at dx = 5 cm (400 particles) and dt 1e-3 s to t = 1 s, about a
+# second (10 s with the sanitizers). Its surface must stay together: det L threshold 0.6 gives
+# at most 16 detached particles (4 %) and a kinetic energy drift of 1.4 %; 0.8 peels rows off
+# the sides (100 detached, 25 %, by 1 s; with the case's dt 1e-4 s: 4 % and 26 %).
 add_test(NAME rotating_square_coarse_surface
          COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/rotating_square.toml
                  ${out}/rotating_square_coarse rotating_square --set resolution.dx=0.05
-                 --until 1.0 --ke-tolerance 0.03 --detached-fraction 0.10)
+                 --set time.dt=1e-3 --until 1.0 --ke-tolerance 0.03 --detached-fraction 0.10)
 # One thread: ctest -j2 runs another test beside it, and spinning OpenMP threads would fight.
 set_tests_properties(rotating_square_coarse_surface PROPERTIES TIMEOUT 300
                      ENVIRONMENT OMP_NUM_THREADS=1)
