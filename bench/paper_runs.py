@@ -111,20 +111,21 @@ def profile(out):
             "detached": max(float(r.get("detached_surface", 0)) for r in rows)}
 
 
-def particle_count(out):
+def particle_counts(out):
+    """(fluid, total) particles of the case as run, from isph2 info."""
     path = os.path.join(out, "case.toml")
     info = subprocess.run([ISPH2, "info", path], stdout=subprocess.PIPE, text=True)
-    m = re.search(r"total (\d+)", info.stdout)
-    return int(m.group(1)) if m else 0
+    m = re.search(r"fluid (\d+),.* total (\d+)", info.stdout)
+    return (int(m.group(1)), int(m.group(2))) if m else (0, 0)
 
 
 def summarise(results):
     lines = ["| run | outcome | steps | wall [s] | ms/step | ns/particle-step | "
-             "phases (% of step) | KE end/start | E end/start | most detached |",
+             "phases (% of step) | KE end/start | E end/start | most detached (of fluid) |",
              "|" + "---|" * 10]
     for r in results:
         p = profile(r["out"])
-        n = particle_count(r["out"])
+        fluid, n = particle_counts(r["out"])
         outcome = "reached the end" if r["code"] == 0 else (
             f"stopped at t = {r['stopped_at']} s ({r['failure'].split('(')[1].split(')')[0]})"
             if r["failure"] else f"exit {r['code']}: {' / '.join(r['log_tail'])}")
@@ -136,7 +137,7 @@ def summarise(results):
             # A run from rest has no kinetic energy to compare with.
             ke = f"{p['ke1'] / p['ke0']:.4f}" if p["ke0"] > 0 else "(from rest)"
             e = f"{p['e1'] / p['e0']:.4f}" if p["e0"] else "-"
-            detached = f"{100 * p['detached'] / max(n, 1):.1f} %"
+            detached = f"{100 * p['detached'] / max(fluid, 1):.1f} %"
             lines.append(f"| {r['name']} ({n} particles) | {outcome} | {p['steps']} | "
                          f"{r['wall']:.0f} | {ms:.1f} | {ns:.0f} | {shares} | {ke} | {e} | "
                          f"{detached} |")

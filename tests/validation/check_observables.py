@@ -21,9 +21,9 @@ The run itself must finish (exit code 0). Prints its figures; exit code 1 on a m
 import argparse
 import csv
 import os
+import re
 import subprocess
 import sys
-import tomllib
 
 
 def read_csv(path):
@@ -68,12 +68,11 @@ def check_taylor_green(rows):
     return last["velocity_error"] <= 0.05
 
 
-def fluid_particles(case_as_run):
-    """Fluid particles of the case as run: the fluid blocks' area over dx^2."""
-    with open(case_as_run, "rb") as f:
-        case = tomllib.load(f)
-    dx = case["resolution"]["dx"]
-    return round(sum(b["size"][0] * b["size"][1] for b in case["geometry"]["fluid"]) / dx**2)
+def fluid_particles(isph2, case_as_run):
+    """Fluid particles of the case as run, as isph2 info counts them."""
+    info = subprocess.run([isph2, "info", case_as_run], stdout=subprocess.PIPE, text=True,
+                          check=True)
+    return int(re.search(r"fluid (\d+),", info.stdout).group(1))
 
 
 def check_rotating_square(rows, diagnostics, particles, ke_tolerance, detached_fraction):
@@ -121,7 +120,7 @@ def main():
         ok = check_taylor_green(rows)
     else:
         ok = check_rotating_square(rows, read_csv(os.path.join(a.out, "diagnostics.csv")),
-                                   fluid_particles(os.path.join(a.out, "case.toml")),
+                                   fluid_particles(a.isph2, os.path.join(a.out, "case.toml")),
                                    a.ke_tolerance, a.detached_fraction)
     if run.returncode != 0:
         print(f"the run ended with exit code {run.returncode}")
