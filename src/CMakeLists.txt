@@ -13,6 +13,7 @@ add_library(isph2_core STATIC
   operators/basic_operators.cpp
   operators/sph2_operators.cpp
   operators/point_cloud.cpp
+  operators/compatible_kernel.cpp
   surface/free_surface.cpp
   solver/scheme_settings.cpp
   solver/initial_fields.cpp
@@ -21,9 +22,12 @@ add_library(isph2_core STATIC
   solver/wave_gauges.cpp
   solver/solitary_wave.cpp
   solver/simulation.cpp
+  solver/projection_parts.cpp
+  solver/projection_probe.cpp
   cases/scene_builder.cpp
   pressure/linear_solver.cpp
   pressure/ppe.cpp
+  pressure/composite_ppe.cpp
   physics/momentum.cpp
   physics/shifting.cpp
   physics/wall_guard.cpp

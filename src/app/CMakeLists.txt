@@ -5,6 +5,7 @@ add_executable(isph2
   main.cpp
   run_command.cpp
   info_command.cpp
+  analyse_command.cpp
   progress.cpp
   run_outputs.cpp
   restart.cpp

@@ -35,6 +35,19 @@ struct RunOptions {
 /// particles.h5, checkpoint.h5}; with options.restart, continue from a checkpoint.
 int runCommand(const CaseArguments& args, const RunOptions& options);
 
+/// Options of isph2 analyse besides the case.
+struct AnalyseOptions {
+  double at = 0.0;              ///< run the case to this time first [s]
+  int modes = 3;                ///< leading eigenvalues to print with where their modes live
+  std::size_t dense_limit = 0; ///< also every eigenvalue (dense) up to this many unknowns
+  int growth_steps = 0;         ///< twin-run steps for the perturbation growth (0: none)
+  double perturbation = 1e-8;   ///< its size per velocity component [m/s]
+};
+
+/// isph2 analyse: spectral radius and leading modes of the projection's velocity map at
+/// one frozen configuration, its idempotence and consistency, and perturbation growth.
+int analyseCommand(const CaseArguments& args, const AnalyseOptions& options);
+
 /// isph2 info: particle counts, dt and its limits, neighbours and memory estimates.
 int infoCommand(const CaseArguments& args);
 

@@ -72,6 +72,33 @@ int main(int argc, char** argv) {
                    "--until would make it");
   info->footer(kExitCodes);
 
+  CaseArguments analyse_args;
+  std::optional<std::string> analyse_scheme;
+  AnalyseOptions analyse_options;
+  CLI::App* analyse = app.add_subcommand(
+      "analyse", "Stability of the projection at one frozen particle configuration: spectral "
+                 "radius and leading modes of the velocity map v* -> v^{n+1} (where they "
+                 "live), idempotence, divergence left, uniform-flow and rotation consistency; "
+                 "optionally the growth of a velocity perturbation through the full step");
+  addCaseOptions(*analyse, analyse_args, analyse_scheme);
+  analyse->add_option("--at", analyse_options.at,
+                      "Run the case to this time first and analyse the step from there [s]")
+      ->capture_default_str();
+  analyse->add_option("--modes", analyse_options.modes, "Leading eigenvalues to print")
+      ->capture_default_str();
+  analyse->add_option("--dense-limit", analyse_options.dense_limit,
+                      "Also every eigenvalue of the dense matrix (exact radius and count "
+                      "above 1, |P|_2) up to this many unknowns (2 per fluid particle; 3,000 "
+                      "take minutes); the leading modes always come from Arnoldi (Spectra)")
+      ->capture_default_str();
+  analyse->add_option("--growth", analyse_options.growth_steps,
+                      "Steps of the twin-run perturbation growth test (0: none)")
+      ->capture_default_str();
+  analyse->add_option("--perturbation", analyse_options.perturbation,
+                      "Size of that perturbation per velocity component [m/s]")
+      ->capture_default_str();
+  analyse->footer(kExitCodes);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -83,6 +110,10 @@ int main(int argc, char** argv) {
       run_args.overrides.scheme_preset = run_scheme;
       run_args.overrides.until = until;
       return runCommand(run_args, run_options);
+    }
+    if (analyse->parsed()) {
+      analyse_args.overrides.scheme_preset = analyse_scheme;
+      return analyseCommand(analyse_args, analyse_options);
     }
     info_args.overrides.scheme_preset = info_scheme;
     info_args.overrides.until = info_until;

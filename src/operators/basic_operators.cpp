@@ -15,7 +15,7 @@ namespace {
 
 /// sum_j V_j phi_ij kernelGradient[k] over the neighbours of every particle.
 std::vector<Vec2> gradientWith(const Geometry& g, std::span<const double> phi,
-                               const std::vector<Vec2>& kernel_gradient) {
+                               std::span<const Vec2> kernel_gradient) {
   const auto n = static_cast<std::ptrdiff_t>(g.particleCount());
   const auto& nl = g.neighbours;
   std::vector<Vec2> out(g.particleCount());
@@ -32,7 +32,7 @@ std::vector<Vec2> gradientWith(const Geometry& g, std::span<const double> phi,
 }
 
 double divergenceAt(const Geometry& g, std::span<const Vec2> v, std::size_t i,
-                    const std::vector<Vec2>& kernel_gradient) {
+                    std::span<const Vec2> kernel_gradient) {
   const auto& nl = g.neighbours;
   double sum = 0.0;
   for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
@@ -43,6 +43,23 @@ double divergenceAt(const Geometry& g, std::span<const Vec2> v, std::size_t i,
 }
 
 } // namespace
+
+std::vector<Vec2> gradientWithKernel(const Geometry& g, std::span<const double> phi,
+                                     std::span<const Vec2> kernel_gradient) {
+  checkFieldSize(g, phi.size(), "gradientWithKernel");
+  return gradientWith(g, phi, kernel_gradient);
+}
+
+std::vector<double> divergenceWithKernel(const Geometry& g, std::span<const Vec2> v,
+                                         std::span<const Vec2> kernel_gradient) {
+  checkFieldSize(g, v.size(), "divergenceWithKernel");
+  std::vector<double> out(g.particleCount());
+  const auto n = static_cast<std::ptrdiff_t>(g.particleCount());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    out[i] = divergenceAt(g, v, i, kernel_gradient);
+  return out;
+}
 
 std::vector<Vec2> gradientStandard(const Geometry& g, std::span<const double> phi) {
   checkFieldSize(g, phi.size(), "gradientStandard");

@@ -9,6 +9,13 @@
 
 namespace isph2 {
 
+/// sum_j V_j phi_ij K_ij with a per-pair kernel gradient K (aligned with the neighbours).
+std::vector<Vec2> gradientWithKernel(const Geometry& g, std::span<const double> phi,
+                                     std::span<const Vec2> kernel_gradient);
+/// sum_j V_j v_ij . K_ij with a per-pair kernel gradient K.
+std::vector<double> divergenceWithKernel(const Geometry& g, std::span<const Vec2> v,
+                                         std::span<const Vec2> kernel_gradient);
+
 /// Standard SPH gradient: sum_j V_j phi_ij grad w_ij. Zeroth order on disordered particles.
 std::vector<Vec2> gradientStandard(const Geometry& g, std::span<const double> phi);
 

@@ -67,11 +67,16 @@ std::vector<Vec2> viscousAcceleration(const Geometry& g, const Sph2Geometry* sph
 std::vector<Vec2> pressureGradient(const Geometry& g, const Sph2Geometry* sph2,
                                    PressureGradientForm form, GradientKernel kernel,
                                    std::span<const double> p, std::span<const double> mass,
-                                   std::span<const double> density) {
+                                   std::span<const double> density,
+                                   std::span<const Vec2> compatible_kernel) {
   if (form == PressureGradientForm::Difference) {
     switch (kernel) {
     case GradientKernel::Standard: return gradientStandard(g, p);
     case GradientKernel::Corrected: return gradientCorrected(g, p);
+    case GradientKernel::Compatible:
+      if (compatible_kernel.size() != g.neighbours.pairCount())
+        throw std::logic_error("pressureGradient: compatible kernel missing");
+      return gradientWithKernel(g, p, compatible_kernel);
     case GradientKernel::Sph2:
       if (!sph2)
         throw std::logic_error("pressureGradient: SPH(2) gradient without SPH(2) geometry");

@@ -19,12 +19,14 @@ std::vector<Vec2> viscousAcceleration(const Geometry& g, const Sph2Geometry* sph
 
 /// grad p at every particle.
 /// Difference (eq. 10): sum_j V_j (p_j - p_i) K_ij with K the standard or corrected kernel
-/// gradient, or the SPH(2) gradient (which needs `sph2`).
+/// gradient, or the SPH(2) gradient (which needs `sph2`), or the compatible kernel
+/// (operators/compatible_kernel.hpp, per pair in `compatible_kernel`).
 /// Symmetric (eqs. 11-12): rho_i sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad w_ij.
 std::vector<Vec2> pressureGradient(const Geometry& g, const Sph2Geometry* sph2,
                                    PressureGradientForm form, GradientKernel kernel,
                                    std::span<const double> p, std::span<const double> mass,
-                                   std::span<const double> density);
+                                   std::span<const double> density,
+                                   std::span<const Vec2> compatible_kernel = {});
 
 /// XSPH: eps sum_j 2 m_j / (rho_i + rho_j) (v_j - v_i) w_ij over fluid neighbours, at fluid
 /// particles (added to the advection velocity).

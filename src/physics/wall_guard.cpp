@@ -4,7 +4,8 @@ namespace isph2 {
 
 std::size_t removeWallApproach(const Geometry& g, std::span<const Kind> kind,
                                std::span<const Vec2> wall_normal, double dx,
-                               std::span<Vec2> vectors, std::span<const Vec2> wall_velocity) {
+                               std::span<Vec2> vectors, std::span<const Vec2> wall_velocity,
+                               std::vector<std::pair<std::uint32_t, Vec2>>* removed) {
   const auto& nl = g.neighbours;
   std::size_t changed = 0;
   for (std::size_t i = 0; i < g.particleCount(); ++i) {
@@ -24,6 +25,8 @@ std::size_t removeWallApproach(const Geometry& g, std::span<const Kind> kind,
       if (gap < dx && sideways < 0.5 * dx && into > 0.0) {
         vectors[i] -= into * n;
         ++changed;
+        if (removed)
+          removed->emplace_back(static_cast<std::uint32_t>(i), n);
       }
     }
   }

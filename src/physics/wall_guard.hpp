@@ -4,6 +4,8 @@
 #include "operators/geometry.hpp"
 
 #include <span>
+#include <utility>
+#include <vector>
 
 namespace isph2 {
 
@@ -14,10 +16,13 @@ namespace isph2 {
 /// Pistons count as walls. `wall_normal` is per particle (outward unit normal at wall and
 /// piston particles); with `wall_velocity` (per particle) the approach is measured relative
 /// to the wall particle's velocity (a moving piston), without it relative to rest. Returns
-/// how many vectors were changed.
+/// how many vectors were changed. With `removed`, appends each (particle, normal) whose
+/// component was removed, in order: the guard's linearisation about this state (the
+/// projection probe applies the same removals to a perturbation).
 std::size_t removeWallApproach(const Geometry& g, std::span<const Kind> kind,
                                std::span<const Vec2> wall_normal, double dx,
                                std::span<Vec2> vectors,
-                               std::span<const Vec2> wall_velocity = {});
+                               std::span<const Vec2> wall_velocity = {},
+                               std::vector<std::pair<std::uint32_t, Vec2>>* removed = nullptr);
 
 } // namespace isph2

@@ -11,17 +11,26 @@
 namespace isph2 {
 namespace {
 
-constexpr EnumNames<PpeLaplacian, 2> ppe_laplacians{
-    {{PpeLaplacian::Sph2, "sph2"}, {PpeLaplacian::Morris, "morris"}}};
-constexpr EnumNames<DivergenceForm, 3> divergences{{{DivergenceForm::Standard, "standard"},
-                                                    {DivergenceForm::Corrected, "corrected"},
-                                                    {DivergenceForm::NearSurface, "near_surface"}}};
+constexpr EnumNames<PpeLaplacian, 3> ppe_laplacians{{{PpeLaplacian::Sph2, "sph2"},
+                                                     {PpeLaplacian::Morris, "morris"},
+                                                     {PpeLaplacian::Composite, "composite"}}};
+constexpr EnumNames<DivergenceForm, 8> divergences{
+    {{DivergenceForm::Standard, "standard"},
+     {DivergenceForm::Corrected, "corrected"},
+     {DivergenceForm::NearSurface, "near_surface"},
+     {DivergenceForm::Adjoint, "adjoint"},
+     {DivergenceForm::AdjointDifference, "adjoint_difference"},
+     {DivergenceForm::AdjointConsistent, "adjoint_consistent"},
+     {DivergenceForm::AdjointInterior, "adjoint_interior"},
+     {DivergenceForm::Compatible, "compatible"}}};
 constexpr EnumNames<PressureGradientForm, 2> gradient_forms{
     {{PressureGradientForm::Difference, "difference"},
      {PressureGradientForm::Symmetric, "symmetric"}}};
-constexpr EnumNames<GradientKernel, 3> gradient_kernels{{{GradientKernel::Standard, "standard"},
-                                                         {GradientKernel::Corrected, "corrected"},
-                                                         {GradientKernel::Sph2, "sph2"}}};
+constexpr EnumNames<GradientKernel, 4> gradient_kernels{
+    {{GradientKernel::Standard, "standard"},
+     {GradientKernel::Corrected, "corrected"},
+     {GradientKernel::Sph2, "sph2"},
+     {GradientKernel::Compatible, "compatible"}}};
 constexpr EnumNames<LinearSolverKind, 4> solvers{
     {{LinearSolverKind::BicgstabIlut, "bicgstab_ilut"},
      {LinearSolverKind::BicgstabDiagonal, "bicgstab_diagonal"},
@@ -67,6 +76,8 @@ void PpeSettings::validate() const {
     fail("scheme.near_surface_det", near_surface_det, "must be in [0, 1.5]");
   if (!(alpha >= 0.0 && alpha < 1.0))
     fail("scheme.alpha", alpha, "must be in [0, 1)");
+  if (!(composite_penalty > 0.0 && composite_penalty <= 1.0))
+    fail("scheme.composite_penalty", composite_penalty, "must be in (0, 1]");
 }
 
 void LinearSolverSettings::validate() const {
@@ -114,6 +125,29 @@ void SchemeSettings::validate() const {
   geometry.validate();
   sph2.validate();
   checks.validate();
+  const bool adjoint = ppe.divergence == DivergenceForm::Adjoint ||
+                       ppe.divergence == DivergenceForm::AdjointDifference ||
+                       ppe.divergence == DivergenceForm::AdjointConsistent ||
+                       ppe.divergence == DivergenceForm::AdjointInterior;
+  if (ppe.laplacian == PpeLaplacian::Composite &&
+      (pressure_gradient != PressureGradientForm::Difference ||
+       gradient_kernel == GradientKernel::Sph2))
+    throw std::invalid_argument("scheme.ppe_laplacian = \"composite\" is built from the "
+                                "difference-form pressure gradient with the standard, "
+                                "corrected or compatible kernel");
+  if (ppe.divergence == DivergenceForm::Compatible &&
+      (pressure_gradient != PressureGradientForm::Difference ||
+       gradient_kernel != GradientKernel::Compatible))
+    throw std::invalid_argument("scheme.divergence = \"compatible\" is the divergence of the "
+                                "compatible kernel: it needs scheme.pressure_gradient = "
+                                "\"difference\" and scheme.gradient_kernel = \"compatible\"");
+  if (adjoint && (pressure_gradient != PressureGradientForm::Difference ||
+                  gradient_kernel == GradientKernel::Sph2))
+    throw std::invalid_argument(
+        "scheme.divergence = \"" + name(ppe.divergence) +
+        "\" is the adjoint of the difference-form pressure gradient with the standard or "
+        "corrected kernel (scheme.pressure_gradient = \"difference\", scheme.gradient_kernel "
+        "= \"standard\" or \"corrected\")");
 }
 
 SchemeSettings SchemeSettings::isph2() {

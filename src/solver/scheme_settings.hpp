@@ -14,11 +14,18 @@
 
 namespace isph2 {
 
-enum class PpeLaplacian { Sph2, Morris };
-enum class DivergenceForm { Standard, Corrected, NearSurface };
+/// Composite: the least-squares projection of pressure/composite_ppe.hpp (G^T W G plus a
+/// small Morris penalty), which cannot amplify. New values go last.
+enum class PpeLaplacian { Sph2, Morris, Composite };
+/// New forms go last (the ParaView filter numbers them). The adjoint forms are built from the
+/// kernel gradient of the step's difference-form pressure gradient (solver/projection_parts).
+enum class DivergenceForm { Standard, Corrected, NearSurface, Adjoint, AdjointDifference,
+                            AdjointConsistent, AdjointInterior, Compatible };
 enum class PressureGradientForm { Difference, Symmetric };
 /// Kernel gradient used by the difference-form pressure gradient (eq. 10).
-enum class GradientKernel { Standard, Corrected, Sph2 };
+/// New kernels go last. Compatible: operators/compatible_kernel.hpp (G and its adjoint
+/// divergence both consistent).
+enum class GradientKernel { Standard, Corrected, Sph2, Compatible };
 /// New kinds go last: the ParaView filter (vtkISPH2Step) numbers them in this order.
 enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack, BicgstabIlu0 };
 /// Laplacian of velocity in the viscous term.
@@ -59,6 +66,9 @@ struct PpeSettings {
   /// pulled particles at 6 m/s; wrong where the flow has real negative pressure (the
   /// rotating square's centre is at -0.147 rho omega^2 L^2), so it is off by default.
   bool clamp_negative_pressure = false;
+  /// The composite PPE's penalty on pressure differences, relative to its G^T W G part
+  /// (pressure/composite_ppe.hpp): keeps the pressure modes the gradient does not see out.
+  double composite_penalty = 1e-3;
   void validate() const;
 };
 

@@ -3,11 +3,15 @@
 #include "cases/scene_builder.hpp"
 #include "neighbours/neighbour_cache.hpp"
 #include "operators/basic_operators.hpp"
+#include "operators/compatible_kernel.hpp"
 #include "physics/momentum.hpp"
 #include "physics/piston.hpp"
 #include "physics/shifting.hpp"
 #include "physics/wall_guard.hpp"
+#include "pressure/composite_ppe.hpp"
 #include "pressure/ppe.hpp"
+#include "solver/projection_parts.hpp"
+#include "solver/projection_probe.hpp"
 #include "solver/step_checks.hpp"
 
 #include <algorithm>
@@ -75,6 +79,8 @@ struct Simulation::Impl {
   Geometry geometry; ///< geometry of the positions the current phase works on
   Sph2Geometry sph2;
   PpeSystem ppe;
+  CompositePpe composite; ///< the least-squares PPE, when the scheme uses it
+  CompatibleKernel compatible; ///< built after the surface detection when the scheme uses it
   std::vector<Vec2> start_position;
 
   Impl(const CaseDefinition& d, ParticleSet initial, std::optional<double> reference)
@@ -154,6 +160,8 @@ struct Simulation::Impl {
     diag.surface_particles = r.surface_count;
     diag.detached_surface =
         isph2::detachedSurfaceCount(geometry, next.free_surface, candidate, 1.5 * def.dx);
+    if (def.scheme.gradient_kernel == GradientKernel::Compatible)
+      buildCompatibleKernel(geometry, next.kind, next.free_surface, compatible);
   }
 
   PpeInputs ppeInputs() const {
@@ -174,6 +182,7 @@ struct Simulation::Impl {
 
   void assemblePressure() {
     PhaseTimer t(diag.seconds.assemble);
+    // The composite PPE takes only the wall rows of this system: Morris rows are the cheaper.
     const PpeStencil stencil = def.scheme.ppe.laplacian == PpeLaplacian::Sph2
                                    ? ppeStencilSph2(geometry, sph2)
                                    : ppeStencilMorris(geometry, def.scheme.sph2.eta2_factor);
@@ -182,10 +191,43 @@ struct Simulation::Impl {
       diag.weak_ppe_rows +=
           stencil.weak_row[i] && next.kind[i] == Kind::Fluid && !next.free_surface[i];
     assemblePpe(geometry, stencil, ppeInputs(), pressureSource(), ppe);
+    if (def.scheme.ppe.laplacian == PpeLaplacian::Composite)
+      assembleCompositePpe(geometry, gradientKernelOfStep(), ppe, ppeInputs(), next.velocity,
+                           def.scheme.ppe.composite_penalty, composite);
+  }
+
+  /// The per-pair kernel of the difference-form pressure gradient.
+  std::span<const Vec2> gradientKernelOfStep() const {
+    switch (def.scheme.gradient_kernel) {
+    case GradientKernel::Standard: return geometry.grad_w;
+    case GradientKernel::Compatible: return compatible.K;
+    default: return geometry.grad_w_corrected;
+    }
+  }
+
+  /// The composite PPE: solve for the fluid unknowns, then every pressure from them.
+  void solveCompositePressure() {
+    Eigen::VectorXd x(composite.A.rows());
+    for (std::size_t i = 0; i < next.size(); ++i)
+      if (composite.unknown_of[i] >= 0)
+        x[composite.unknown_of[i]] = next.pressure[i];
+    solver->compute(composite.A);
+    const SolveReport report = solver->solve(composite.b, x);
+    diag.ppe_iterations = report.iterations;
+    diag.ppe_residual = report.residual;
+    diag.ppe_converged = report.converged;
+    if (!report.converged && def.scheme.solver.fail_on_no_convergence)
+      throw NumericalFailure("PPE", next.step + 1, next.time + def.time.dt, -1, Vec2::Zero(),
+                             solver->name() + ": " + report.message);
+    compositePressure(composite, x, next.pressure);
   }
 
   void solvePressure() {
     PhaseTimer t(diag.seconds.solve);
+    if (def.scheme.ppe.laplacian == PpeLaplacian::Composite) {
+      solveCompositePressure();
+      return;
+    }
     Eigen::VectorXd x = gatherPressure(ppe, next.pressure);
     solver->compute(ppe.A);
     const SolveReport report = solver->solve(ppe.b, x);
@@ -213,16 +255,16 @@ struct Simulation::Impl {
   }
 
   /// v^{n+1} = v* - dt / rho grad p; r^{n+1} = r^n + dt (v^{n+1} + XSPH).
-  void correctVelocity() {
+  void correctVelocity(std::vector<std::pair<std::uint32_t, Vec2>>* guard = nullptr) {
     PhaseTimer t(diag.seconds.correct);
     const auto grad = pressureGradient(geometry, sph2_needed ? &sph2 : nullptr,
                                        def.scheme.pressure_gradient, def.scheme.gradient_kernel,
-                                       next.pressure, next.mass, next.density);
+                                       next.pressure, next.mass, next.density, compatible.K);
     const double dt = def.time.dt;
     for (std::size_t i = 0; i < next.size(); ++i)
       if (next.kind[i] == Kind::Fluid)
         next.velocity[i] -= dt / next.density[i] * grad[i];
-    stopAtWalls();
+    stopAtWalls(guard);
     std::vector<Vec2> xsph;
     if (def.scheme.xsph.epsilon > 0.0)
       xsph = xsphCorrection(geometry, def.scheme.xsph.epsilon, next.velocity, next.mass,
@@ -238,9 +280,10 @@ struct Simulation::Impl {
   /// Fluid closer than one spacing to the wall layer does not move further towards it. The
   /// PPE keeps the fluid off the walls; this catches the thin surface layers (no PPE rows)
   /// that it leaves too weakly held. A piston is a moving wall: relative to it.
-  void stopAtWalls() {
+  void stopAtWalls(std::vector<std::pair<std::uint32_t, Vec2>>* removed = nullptr) {
     if (def.tank)
-      removeWallApproach(geometry, next.kind, wall_normal, def.dx, next.velocity, next.velocity);
+      removeWallApproach(geometry, next.kind, wall_normal, def.dx, next.velocity, next.velocity,
+                         removed);
   }
 
   /// OPS on the geometry at r* (the positions moved by dt^2 |grad p| / rho since).
@@ -290,14 +333,9 @@ struct Simulation::Impl {
   /// near the surface).
   std::vector<double> pressureSource() const {
     const std::vector<Vec2> v = divergenceVelocity();
-    std::vector<double> div;
-    switch (def.scheme.ppe.divergence) {
-    case DivergenceForm::Standard: div = divergenceStandard(geometry, v); break;
-    case DivergenceForm::Corrected: div = divergenceCorrected(geometry, v); break;
-    case DivergenceForm::NearSurface:
-      div = divergenceNearSurface(geometry, v, near_surface_det);
-      break;
-    }
+    std::vector<double> div =
+        velocityDivergence(geometry, def.scheme, v,
+                           {next.kind, mirror, next.free_surface, near_surface_det, compatible.K});
     const double rho0 = def.physics.density, dt = def.time.dt, alpha = def.scheme.ppe.alpha;
     std::vector<double> rho_star;
     if (alpha > 0.0)
@@ -354,6 +392,24 @@ struct Simulation::Impl {
     return def.physics.density * dx * dx * sum;
   }
 
+  /// The phases of step() up to the assembled PPE, then the solve and correction only to
+  /// record the wall guard's removals; `state` is untouched.
+  FrozenProjection freeze() {
+    next = state;
+    diag = StepDiagnostics{};
+    movePiston(def.wave_maker, def.time.dt, mirror, next);
+    predictVelocity();
+    advect();
+    updateNeighbours(next.position);
+    detectFreeSurface();
+    assemblePressure();
+    FrozenProjection f{def,    next,        geometry,         sph2, sph2_needed, ppe,
+                       mirror, wall_normal, near_surface_det, {},   compatible.K, composite};
+    solvePressure();
+    correctVelocity(&f.guard);
+    return f;
+  }
+
   const StepDiagnostics& step() {
     next = state;
     diag = StepDiagnostics{};
@@ -382,6 +438,7 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 const StepDiagnostics& Simulation::step() { return impl_->step(); }
+FrozenProjection Simulation::freezeProjection() { return impl_->freeze(); }
 const ParticleSet& Simulation::state() const { return impl_->state; }
 const StepDiagnostics& Simulation::diagnostics() const { return impl_->diag; }
 const CaseDefinition& Simulation::definition() const { return impl_->def; }

@@ -14,6 +14,8 @@
 
 namespace isph2 {
 
+struct FrozenProjection;
+
 /// A run that cannot go on: names the step, time, particle, position and the check.
 /// The state that was good before the failing step is kept by the Simulation.
 class NumericalFailure : public std::runtime_error {
@@ -74,6 +76,10 @@ public:
   /// Advances one step of the case's dt. On failure throws NumericalFailure and leaves
   /// state() at the last good state.
   const StepDiagnostics& step();
+  /// The projection the next step would apply, frozen at the current state (positions r*,
+  /// free surface, PPE matrix, the wall guard's removals) for the stability analysis
+  /// (solver/projection_probe.hpp). The state is not advanced.
+  FrozenProjection freezeProjection();
   const ParticleSet& state() const;
   const StepDiagnostics& diagnostics() const;
   const CaseDefinition& definition() const;

@@ -1,0 +1,35 @@
+// Parts of the projection that the step (solver/simulation.cpp) and the stability probe
+// (solver/projection_probe.cpp) both apply, so that the probe measures the step itself.
+#pragma once
+
+#include "operators/geometry.hpp"
+#include "solver/scheme_settings.hpp"
+
+#include <span>
+#include <vector>
+
+namespace isph2 {
+
+/// The divergence of v that drives the PPE, in the form the settings choose: standard,
+/// corrected, the paper's near-surface switch (standard at det L <= near_surface_det), or
+/// one of the adjoint forms built from the step's pressure gradient
+/// G_i p = sum_j V_j (p_j - p_i) K_ij:
+///  - adjoint: exactly -G^* in the volume-weighted inner products on the pressure unknowns,
+///    with dummies (`mirror`) and the wall rows' extrapolation eliminated; only fluid
+///    velocities enter;
+///  - adjoint_difference: its pair weights in difference form, -sum_i V_i K_ik . (v_i - v_k)
+///    over all neighbours (walls with their velocity): zero for a uniform flow;
+///  - adjoint_consistent: that, renormalised per particle to be exact for linear fields;
+///  - adjoint_interior: the adjoint, but the near-surface form on rows with a free-surface
+///    particle in their support (where the adjoint's truncated columns make it inconsistent).
+struct DivergenceInputs {
+  std::span<const Kind> kind;
+  std::span<const std::int64_t> mirror;      ///< per particle: wall particle of a dummy
+  std::span<const std::uint8_t> free_surface;
+  double near_surface_det = 0.8;
+  std::span<const Vec2> compatible_kernel; ///< per pair, for the compatible forms
+};
+std::vector<double> velocityDivergence(const Geometry& g, const SchemeSettings& scheme,
+                                       std::span<const Vec2> v, const DivergenceInputs& in);
+
+} // namespace isph2
