@@ -3,6 +3,7 @@ find_package(tomlplusplus REQUIRED)
 # SuiteSparse UMFPACK (Debian's libsuitesparse-dev ships no CMake config).
 find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 add_library(isph2_core STATIC
   particles/particle_set.cpp
@@ -41,7 +42,7 @@ add_library(isph2_core STATIC
 add_library(ISPH2::core ALIAS isph2_core)
 target_include_directories(isph2_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isph2_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
-                                  PRIVATE ${UMFPACK_LIBRARY})
+                                  PRIVATE ${UMFPACK_LIBRARY} ${CHOLMOD_LIBRARY})
 target_include_directories(isph2_core PRIVATE ${UMFPACK_INCLUDE_DIR})
 isph2_set_warnings(isph2_core)
 

@@ -1,6 +1,6 @@
 #include "operators/compatible_kernel.hpp"
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -105,10 +105,11 @@ void buildCompatibleKernel(const Geometry& g, std::span<const Kind> kind,
   // Least-norm d = W C^T (C W C^T)^-1 r.
   const Eigen::SparseMatrix<double> CW = C * weight.asDiagonal();
   const Eigen::SparseMatrix<double> N = CW * Eigen::SparseMatrix<double>(C.transpose());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(N);
-  if (ldlt.info() != Eigen::Success)
+  // CHOLMOD's supernodal factorisation: 6 rows per particle coupled over two kernel radii.
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(N);
+  if (llt.info() != Eigen::Success)
     throw std::runtime_error("compatible kernel: the constraint system is singular");
-  const Eigen::VectorXd y = ldlt.solve(r);
+  const Eigen::VectorXd y = llt.solve(r);
   const Eigen::VectorXd d = Eigen::SparseMatrix<double>(CW.transpose()) * y;
   out.consistency_error = out.sum_error = 0.0;
   for (std::size_t k = 0; k < kind.size(); ++k) {
