@@ -35,8 +35,7 @@ import time
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-REFERENCE = os.path.join(ROOT, "..", "shared", "reference",
-                         "dam_break_martin_moyce_n2_surge_front.csv")
+REFERENCE = os.path.join(ROOT, "data", "reference", "dam_break_martin_moyce_n2_surge_front.csv")
 A, H_COLUMN, TANK_W, TANK_H = 0.2, 0.4, 1.6, 0.6  # as in cases/dam_break_mm2.toml
 G, RHO, NU = 9.81, 1000.0, 1.0e-6
 ISPH2_SCHEMES = ("isph2", "conventional")
@@ -279,6 +278,9 @@ def main():
         return child(a)
     if any(n in ISPH2_SCHEMES for n in a.only) and not os.access(a.bin, os.X_OK):
         sys.exit(f"pysph_compare: {a.bin} not found; build first (sh scripts/build.sh)")
+    if not os.path.isfile(a.reference):
+        sys.exit(f"pysph_compare: the Martin & Moyce reference {a.reference} is missing "
+                 "(data/reference/README.md)")
     reference = [r for r in read_csv(a.reference) if r["T"] <= 3.0]
     results = []
     for name in a.only:

@@ -42,7 +42,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import trade_plots  # noqa: E402  (next to this script)
 
-MM_REFERENCE = os.path.join(ROOT, "..", "shared", "reference",
+MM_REFERENCE = os.path.join(ROOT, "data", "reference",
                             "dam_break_martin_moyce_n2_surge_front.csv")
 
 # name: (preset, [--set overrides], what it changes). Each is one choice against a preset.
@@ -239,6 +239,9 @@ def measure_hydrostatic(out):
 
 
 def mm_reference():
+    if not os.path.isfile(MM_REFERENCE):
+        sys.exit(f"trade_study: the Martin & Moyce reference {MM_REFERENCE} is missing "
+                 "(data/reference/README.md)")
     with open(MM_REFERENCE) as f:
         lines = [ln for ln in f if not ln.startswith("#")]
     return [(float(r["T"]), float(r["Z"])) for r in csv.DictReader(lines)]

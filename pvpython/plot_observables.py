@@ -19,7 +19,7 @@ matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_REFERENCE = os.path.join(HERE, "..", "..", "shared", "reference",
+DEFAULT_REFERENCE = os.path.join(HERE, "..", "data", "reference",
                                  "dam_break_martin_moyce_n2_surge_front.csv")
 
 
@@ -60,9 +60,13 @@ def save(fig, out, name):
 
 def plot_dam_break(runs, reference, out):
     fig, (front, column) = plt.subplots(1, 2, figsize=(11, 4.2))
-    if os.path.isfile(reference):
-        ref = read_csv(reference)
-        front.plot(ref["T"], ref["Z"], "ko", label="Martin & Moyce (1952)")
+    if not os.path.isfile(reference):
+        sys.exit("plot_observables.py: the Martin & Moyce reference %s is missing "
+                 "(data/reference/README.md; --reference FILE)" % reference)
+    ref = read_csv(reference)
+    if not ref.get("T") or not ref.get("Z"):
+        sys.exit("plot_observables.py: %s has no T, Z rows" % reference)
+    front.plot(ref["T"], ref["Z"], "ko", label="Martin & Moyce (1952)")
     for label, directory in runs:
         obs = read_csv(os.path.join(directory, "observables.csv"))
         front.plot(obs["T"], obs["Z"], label=label)

@@ -45,6 +45,8 @@ def check_hydrostatic(rows):
 
 def check_martin_moyce(rows, reference):
     ok = True
+    if not os.path.isfile(reference):
+        sys.exit(f"check_observables: the Martin & Moyce reference {reference} is missing")
     ref = [r for r in read_csv(reference) if r["T"] <= 3.0]
     print(f"{'T':>6} {'Z ref':>7} {'Z isph2':>8} {'error':>8}")
     for r in ref:
@@ -101,7 +103,7 @@ def main():
     p.add_argument("--ke-tolerance", type=float, default=0.01)
     p.add_argument("--detached-fraction", type=float, default=0.02)
     p.add_argument("--reference", default=os.path.join(
-        os.path.dirname(__file__), "..", "..", "..", "shared", "reference",
+        os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "reference",
         "dam_break_martin_moyce_n2_surge_front.csv"))
     a = p.parse_args()
     cmd = [a.isph2, "run", a.case, "--scheme", a.scheme, "--out", a.out]
