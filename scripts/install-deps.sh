@@ -11,7 +11,7 @@
 #   libtomlplusplus-dev    case files (TOML); libcli11-dev: the `isph2` command line.
 #   libhdf5-openmpi-dev    HDF5 output. The MPI build, not libhdf5-dev: ParaView links
 #                          libhdf5_openmpi, and a plugin linking the serial HDF5 would load
-#                          two HDF5 libraries into pvpython (docs: ENVIRONMENT.md).
+#                          two HDF5 libraries into pvpython (docs: docs/environment.md).
 #   paraview-dev           ParaView 5.11's CMake config, headers and its bundled VTK 9.2
 #                          (libvtk*-pv5.11). Our filters must build against this VTK: classes
 #                          built against Debian's VTK 9.1 (libvtk9-dev) cannot be loaded into
@@ -32,7 +32,7 @@
 #                          rendering tests depend on it.)
 #   libosmesa6-dev         Mesa's OSMesa (GL/osmesa.h, libOSMesa): ISPH2::Rendering renders
 #                          through it with no X server at all, and the launchers preload it
-#                          into pvbatch/pvpython (vtkfilters/Rendering, ENVIRONMENT.md).
+#                          into pvbatch/pvpython (vtkfilters/Rendering, docs/environment.md).
 #   libglew-dev            not used by our code, but VTK::RenderingOpenGL2's CMake target
 #                          links GLEW::GLEW, which the config only creates when GLEW's
 #                          headers and library are found; ISPH2::Rendering needs that module.

@@ -1,8 +1,8 @@
-# The VTK layer (ARCHITECTURE.md section 4): module ISPH2::Filters, its Python package
+# The VTK layer (docs/architecture.md section 4): module ISPH2::Filters, its Python package
 # `isph2`, the ParaView plugin and the launchers, all usable from the build tree.
 #
 # Everything builds against ParaView's bundled VTK (libvtk*-pv5.11): classes built against
-# Debian's own VTK 9.1 cannot be loaded into pvpython (ENVIRONMENT.md). The find_package
+# Debian's own VTK 9.1 cannot be loaded into pvpython (docs/environment.md). The find_package
 # calls name components so that only the third-party packages they need are looked up.
 
 # ParaView's config looks for MPI's C bindings, which needs the C language.

@@ -44,7 +44,7 @@ TEST_CASE("every case runs coarser by overriding one key", "[cases]") {
   }
 }
 
-TEST_CASE("the paper's dam break is as METHOD.md section 4 says", "[cases]") {
+TEST_CASE("the paper's dam break is as docs/method.md section 4 says", "[cases]") {
   const CaseDefinition d = loadCase(casePath("dam_break.toml"));
   REQUIRE(d.tank);
   CHECK(d.tank->width == 3.0);
@@ -65,7 +65,7 @@ TEST_CASE("the paper's dam break is as METHOD.md section 4 says", "[cases]") {
   CHECK(d.domain_hi.y() >= 1.5);
 }
 
-TEST_CASE("the paper's rotating square is as METHOD.md section 4 says", "[cases]") {
+TEST_CASE("the paper's rotating square is as docs/method.md section 4 says", "[cases]") {
   const CaseDefinition d = loadCase(casePath("rotating_square.toml"));
   CHECK_FALSE(d.tank);
   CHECK_FALSE(d.physics.gravity);

@@ -160,7 +160,7 @@ TEST_CASE("bad wave sections name the file, the key and the value", "[cases][wav
              Catch::Contains("wave_maker.motion = \"goring\": needs physics.gravity"));
 }
 
-TEST_CASE("the solitary-wave case is the paper's (METHOD.md section 4)", "[cases][wave]") {
+TEST_CASE("the solitary-wave case is the paper's (docs/method.md section 4)", "[cases][wave]") {
   const CaseDefinition d = loadCase(std::string(ISPH2_CASES_DIR) + "/solitary_wave.toml");
   REQUIRE(d.tank);
   CHECK(d.tank->width == 14.0);

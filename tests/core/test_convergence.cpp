@@ -1,4 +1,4 @@
-// Convergence orders on f = sin(2 pi x) cos(2 pi y), Wendland C2, h = 1.3 dx (METHOD.md 1).
+// Convergence orders on f = sin(2 pi x) cos(2 pi y), Wendland C2, h = 1.3 dx (docs/method.md 1).
 // Prints its table: dx, RMS relative error of each operator, and the fitted order.
 #include "operators/basic_operators.hpp"
 #include "operators/sph2_operators.hpp"

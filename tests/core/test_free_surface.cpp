@@ -1,4 +1,4 @@
-// Free-surface detection on shapes whose outer rows are known (METHOD.md section 2):
+// Free-surface detection on shapes whose outer rows are known (docs/method.md section 2):
 // every outermost particle flagged, no particle two or more rows inside flagged.
 #include "surface/free_surface.hpp"
 #include "test_support.hpp"

@@ -1,4 +1,4 @@
-// Exactness of the corrected and SPH(2) operators on disordered particles (METHOD.md 1).
+// Exactness of the corrected and SPH(2) operators on disordered particles (docs/method.md 1).
 #include "operators/basic_operators.hpp"
 #include "operators/sph2_operators.hpp"
 #include "test_support.hpp"

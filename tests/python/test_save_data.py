@@ -14,7 +14,7 @@ def main():
     isph2.load_plugin(ns=globals())
     plane = pvs.Plane(Origin=[0, 0, 0], Point1=[0.9, 0, 0], Point2=[0, 0.9, 0], XResolution=9, YResolution=9)
     detector = ISPH2FreeSurfaceDetector(Input=plane, ParticleSpacing=0.1)  # noqa: F821
-    # Inline binary: appended XML cannot be read back with Debian's expat (ENVIRONMENT.md).
+    # Inline binary: appended XML cannot be read back with Debian's expat (docs/environment.md).
     pvs.SaveData(path, proxy=detector, DataMode="Binary")
     with open(path, "rb") as f:
         head = f.read()

@@ -9,7 +9,7 @@
  * exactly as the command line's --scheme and --set do (`isph2 run --set
  * resolution.dx=0.02` is ParticleSpacing = 0.02), so the same checks and messages apply.
  *
- * Output (the data contract, ARCHITECTURE.md section 3): a vtkPolyData with one vertex per
+ * Output (the data contract, docs/architecture.md section 3): a vtkPolyData with one vertex per
  * particle and the point arrays velocity and surface_normal (3 components, z = 0),
  * pressure, density, volume, mass, det_L, lambda_min (double), kind (int: 0 fluid, 1 wall,
  * 2 dummy, 3 piston) and free_surface (uint8); field data time, step, dt. Next to them,

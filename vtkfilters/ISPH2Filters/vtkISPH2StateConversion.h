@@ -1,5 +1,5 @@
 // Private to ISPH2::Filters (not wrapped, not installed): a solver state (isph2::ParticleSet)
-// to and from the data contract's vtkPolyData (ARCHITECTURE.md section 3), and the extra
+// to and from the data contract's vtkPolyData (docs/architecture.md section 3), and the extra
 // field data the state algorithms put next to it so that downstream filters need no case
 // file: the effective case TOML, spacing, smoothing length, density and gravity.
 #ifndef vtkISPH2StateConversion_h

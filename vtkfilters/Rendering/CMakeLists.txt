@@ -1,9 +1,9 @@
-# ISPH2::Rendering (ARCHITECTURE.md section 4): off-screen rendering through OSMesa, with
+# ISPH2::Rendering (docs/architecture.md section 4): off-screen rendering through OSMesa, with
 # no X server. ParaView's VTK here knows only X (vtkXOpenGLRenderWindow); this module adds
 # an OSMesa render window, the GLX shim VTK's GLEW needs to initialise under OSMesa, and an
 # object factory that, once the library is loaded (LD_PRELOAD by the launchers), makes
 # vtkRenderWindow::New() return the OSMesa window. The pieces and why each is needed are in
-# ENVIRONMENT.md, "Off-screen rendering".
+# docs/environment.md, "Off-screen rendering".
 #
 # A module of its own, separate from ISPH2::Filters, so that the filters and the Python
 # package never pull in OpenGL, and so that the library can be preloaded on its own.

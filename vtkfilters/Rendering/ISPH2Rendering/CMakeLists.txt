@@ -10,7 +10,7 @@ vtk_module_add_module(ISPH2::Rendering
 vtk_module_include(ISPH2::Rendering PRIVATE "${ISPH2_OSMESA_INCLUDE_DIR}")
 # libOSMesa first and kept even if no symbol of it looked needed, so that the GL 1.x calls
 # VTK makes directly (glClear, glViewport, ...) bind to OSMesa and not to GLVND's libOpenGL,
-# which has no context here (ENVIRONMENT.md, "Off-screen rendering").
+# which has no context here (docs/environment.md, "Off-screen rendering").
 vtk_module_link(ISPH2::Rendering
   PUBLIC "-Wl,--no-as-needed" "${ISPH2_OSMESA_LIBRARY}" "-Wl,--as-needed")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
