@@ -48,6 +48,9 @@ def parse_args(argv):
                    help="existing I-SPH(2) output (with particles.h5): do not run it")
     p.add_argument("--conventional-dir", metavar="DIR",
                    help="existing conventional output (with particles.h5): do not run it")
+    p.add_argument("--exit-code", action="append", default=[], metavar="SCHEME=N",
+                   help="the exit code of a run given by --isph2-dir/--conventional-dir "
+                   "(3: its panel is marked as stopped by a numerical failure)")
     p.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
                    help="case override passed to `isph2 run` (repeatable)")
     p.add_argument("--until", type=float, metavar="T",
@@ -91,6 +94,10 @@ def parse_args(argv):
                    help="frames per second of the MP4/GIF (default: %(default)s)")
     p.add_argument("--no-video", action="store_true", help="PNG frames only")
     p.add_argument("--no-gif", action="store_true", help="no GIF")
+    p.add_argument("--state", action="store_true",
+                   help="also save the scene as OUT/compare.pvsm, a ParaView state: in a "
+                   "desktop ParaView with the ISPH2 plugin loaded, File > Load State gives "
+                   "the same two views at the last frame's time")
     p.add_argument("--gif-width", type=int, default=640,
                    help="GIF width in pixels (default: %(default)s)")
     return p.parse_args(argv)
@@ -153,10 +160,16 @@ def run_scheme(args, scheme, out_dir):
 def prepare_runs(args):
     """{scheme: (directory, exit code or None when read)}."""
     given = {"isph2": args.isph2_dir, "conventional": args.conventional_dir}
+    codes = {}
+    for item in args.exit_code:
+        scheme, _, code = item.partition("=")
+        if scheme not in SCHEMES or not code.lstrip("-").isdigit():
+            sys.exit("compare.py: --exit-code %r: expected isph2=N or conventional=N" % item)
+        codes[scheme] = int(code)
     runs = {}
     for scheme in SCHEMES:
         if given[scheme]:
-            runs[scheme] = (given[scheme], None)
+            runs[scheme] = (given[scheme], codes.get(scheme))
             continue
         out_dir = os.path.join(args.out, scheme)
         if args.reuse and os.path.isfile(os.path.join(out_dir, "particles.h5")):
@@ -262,6 +275,10 @@ def main(argv=None):
     meta["range_colours"] = [list(c) for c in lut_ends]
     with open(os.path.join(args.out, "compare.json"), "w") as f:
         json.dump(meta, f, indent=1)
+    if args.state:
+        state = os.path.join(args.out, "compare.pvsm")
+        scene.pvs.SaveState(state)
+        print("compare: wrote %s" % state, flush=True)
     scene.close()
     print("compare: %d frames in %s, %.2f s per frame" % (
         len(records), frames_dir, meta["seconds_per_frame"]), flush=True)
