@@ -22,8 +22,9 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ISPH2 = os.path.join(ROOT, "build", "bin", "isph2")
-PVBATCH = os.path.join(ROOT, "build", "bin", "isph2-pvbatch")
+BIN = os.path.join(ROOT, "build", "bin")
+ISPH2 = os.path.join(BIN, "isph2")
+PVBATCH = os.path.join(BIN, "isph2-pvbatch")
 
 # The solitary wave on a 6 m flume (the paper's is 14 m) with gauges every metre.
 FLUME = ["geometry.tank.width=6.0", "geometry.fluid=[{origin=[0.0,0.0],size=[6.0,0.2]}]",
@@ -75,6 +76,8 @@ def parse_args(argv):
     p.add_argument("--tiny", action="store_true", help="tiny runs (seconds): for tests")
     p.add_argument("--no-render", action="store_true",
                    help="no frames or videos (the report shows the plots only)")
+    p.add_argument("--bin", default=BIN,
+                   help="folder of isph2 and isph2-pvbatch (default: %(default)s)")
     p.add_argument("--only", nargs="+", choices=sorted({r[0] for r in RUNS}),
                    help="only these groups")
     return p.parse_args(argv)
@@ -190,7 +193,10 @@ def render(out, runs, tiny):
 
 
 def main(argv=None):
+    global ISPH2, PVBATCH
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    ISPH2 = os.path.join(os.path.abspath(args.bin), "isph2")
+    PVBATCH = os.path.join(os.path.abspath(args.bin), "isph2-pvbatch")
     out = os.path.abspath(args.out)
     for tool in (ISPH2,) + (() if args.no_render else (PVBATCH,)):
         if not os.access(tool, os.X_OK):

@@ -123,3 +123,12 @@ add_test(NAME "python: plot_observables.py --help"
 add_test(NAME "python: plot_observables.py plots two runs"
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_plot_observables.py
                  $<TARGET_FILE:isph2> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plots)
+
+# The main job's page (scripts/main_job.py --tiny, pvpython/report.py): written with every
+# plot from tiny runs; an error naming the file for a missing reference, naming the plot for
+# an empty one.
+add_test(NAME "python: main job report on tiny runs, missing reference and empty plot fail"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_report.py
+                 $<TARGET_FILE_DIR:isph2> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report)
+set_tests_properties("python: main job report on tiny runs, missing reference and empty plot fail"
+                     PROPERTIES TIMEOUT 300)
