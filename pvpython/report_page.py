@@ -28,27 +28,37 @@ HEADERS = {
 }
 
 
+# The share of detached surface particles the validation test allows the rotating square
+# (ctest -L validation -R rotating_square, tests/validation/check_observables.py).
+DETACHED_LIMIT = 2.0
+
+
 def verdict(group, facts):
-    """(reproduced?, the rule, in words): a fixed rule on this run's numbers."""
+    """(reproduced?, the rule, a caveat): a fixed rule on this run's numbers."""
     if group == "dam_break":
         f = facts.get("isph2", {})
         ok = not f.get("stopped") and f.get("hit") is not None
         return ok, ("I-SPH(2) reaches the end of the run without a numerical failure and its "
-                    "front reaches the far wall")
+                    "front reaches the far wall"), ""
     if group == "rotating_square":
         f, v = facts.get("isph2", {}), facts.get("isph2_without_detL", {})
         isph2_ok = not f.get("stopped") and f.get("broke") is None
         broke = v.get("stopped") or v.get("broke") is not None
+        caveat = ""
+        if f.get("detached_end", 0.0) > DETACHED_LIMIT:
+            caveat = ("but %.1f %% of I-SPH(2)'s particles are detached from the surface at "
+                      "the end (the validation test allows %g %%)" % (f["detached_end"],
+                                                                      DETACHED_LIMIT))
         return isph2_ok and broke, (
             "I-SPH(2) runs to the end without breaking up (its largest speed stays below "
-            "twice the corners'), and the variant without det L breaks up or stops")
+            "twice the corners'), and the variant without det L breaks up or stops"), caveat
     if group == "solitary_wave":
         f, c = facts.get("isph2", {}), facts.get("conventional", {})
         a, b = f.get("retention"), c.get("retention")
         ok = a is not None and b is not None and a >= 0.95 and b < a
         return ok, ("I-SPH(2)'s crest keeps at least 0.95 of its first gauge's height to the "
-                    "last gauge, conventional's keeps less")
-    return None, ""
+                    "last gauge, conventional's keeps less"), ""
+    return None, "", ""
 
 
 def table(header, rows):
@@ -97,11 +107,12 @@ def page(meta, sections, out):
     glance = []
     for group in ("dam_break", "rotating_square", "solitary_wave"):
         if group in sections:
-            ok, rule = verdict(group, sections[group][2])
+            ok, rule, caveat = verdict(group, sections[group][2])
+            word = ("reproduced, " + caveat if caveat else "reproduced") if ok \
+                else "not reproduced"
             glance.append("<tr><td>%s</td><td>%s</td><td class='%s'>%s</td><td>%s</td></tr>" % (
                 html.escape(TITLES[group][3:]), html.escape(CLAIMS[group]),
-                "yes" if ok else "no", "reproduced" if ok else "not reproduced",
-                html.escape(rule)))
+                "yes" if ok and not caveat else "no", html.escape(word), html.escape(rule)))
     if glance:
         body.append("<h2>At a glance</h2><table><tr><th>case</th><th>the paper</th><th>here"
                     "</th><th>rule</th></tr>%s</table>" % "".join(glance))

@@ -46,8 +46,10 @@ RUNS = [
      ["resolution.dx=0.02", "time.dt=1e-3"], 2.0),
     ("solitary_wave", "isph2", "cases/solitary_wave.toml", "isph2",
      ["resolution.dx=0.02", "time.dt=2e-3"] + FLUME, 4.3),
+    # Conventional ISPH needs the smaller step: with 2e-3 s a particle leaves the domain at
+    # t = 1.41 s (measured), as bench/trade_study.py's conv+dt1e-3 variant says.
     ("solitary_wave", "conventional", "cases/solitary_wave.toml", "conventional",
-     ["resolution.dx=0.02", "time.dt=2e-3"] + FLUME, 4.3),
+     ["resolution.dx=0.02", "time.dt=1e-3"] + FLUME, 4.3),
 ]
 TINY = {  # group: (extra overrides, until)
     "dam_break": (["resolution.dx=0.05", "time.dt=2e-3", "output.interval=0.02"], 0.1),
@@ -154,8 +156,7 @@ def failure_message(log):
     """The solver's own words for a numerical failure (isph2 run prints 'isph2: <what>')."""
     with open(log, errors="replace") as f:
         for line in f.read().replace("\r", "\n").splitlines():
-            if (line.startswith("isph2: ") and not line.startswith("isph2: t = ")
-                    and "last good state" not in line):
+            if line.startswith("isph2: numerical failure"):
                 return line[len("isph2: "):].strip()
     return "numerical failure (no message in %s)" % log
 
