@@ -176,10 +176,12 @@ def render(out, runs, tiny):
     for scheme in ("isph2", "conventional"):
         dirs += ["--exit-code", "%s=%d" % (scheme, by_name[scheme]["exit_code"])]
     rendered = []
-    for field, sub in (("velocity", "dam_break_velocity"), ("pressure-image",
-                                                              "dam_break_pressure")):
+    # Pressure from 0 to about rho g H of the initial column (3.9 kPa): the flow's pressure
+    # is readable, the impact's peaks (about 20 kPa) saturate the scale.
+    for field, sub, scale in (("velocity", "dam_break_velocity", []),
+                              ("pressure-image", "dam_break_pressure", ["--range", "0", "4000"])):
         target = os.path.join(out, sub)
-        command = [PVBATCH, os.path.join(ROOT, "pvpython", "compare.py")] + dirs + [
+        command = [PVBATCH, os.path.join(ROOT, "pvpython", "compare.py")] + dirs + scale + [
             "--field", field, "--out", target, "--state", "--fps", "8"]
         if tiny:
             command += ["--size", "480", "270", "--max-frames", "3"]
