@@ -276,6 +276,12 @@ def main(argv=None):
     with open(os.path.join(args.out, "compare.json"), "w") as f:
         json.dump(meta, f, indent=1)
     if args.state:
+        # The animation scene, not the frames' fixed view times, drives a loaded state:
+        # on the runs' output times, at the last frame; the clock text would not follow it.
+        animation = scene.pvs.GetAnimationScene()
+        animation.UpdateAnimationUsingDataTimeSteps()
+        animation.AnimationTime = scene.times[-1] if scene.times else 0.0
+        scene.clock.Text = ""
         state = os.path.join(args.out, "compare.pvsm")
         scene.pvs.SaveState(state)
         print("compare: wrote %s" % state, flush=True)
