@@ -70,6 +70,7 @@ class Run:
         self.stopped = meta["exit_code"] == 3
         times = self.diag.get("time") or [0.0]
         self.end = times[-1]
+        meta["end_text"] = "%.3f s" % self.end
 
     def outcome(self):
         if self.stopped:

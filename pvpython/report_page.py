@@ -125,6 +125,13 @@ def page(meta, sections, out):
         if group == "dam_break":
             body.append(media(out, meta))
         body.append('<img src="%s" width="1000">' % s[0])
+        shots = [r for r in meta["runs"] if r["group"] == group and r.get("last_state")]
+        if shots:
+            body.append("<p>" + " ".join(
+                '<figure style="display:inline-block;margin:0"><img src="%s" width="330">'
+                "<figcaption>%s, last state (t = %s)</figcaption></figure>" % (
+                    r["last_state"], html.escape(r["name"]), html.escape(r["end_text"]))
+                for r in shots) + "</p>")
         header = HEADERS.get(group) or (["run", "outcome"] + ["crest H/H0 at " + g for g in s[3]]
                                         + ["last / first gauge"])
         body.append(table(header, s[1]))

@@ -226,6 +226,18 @@ def main(argv=None):
                    "pressure" if r["group"] == "solitary_wave" else "velocity"]
         if subprocess.call(command, cwd=ROOT) != 0:
             fail("write_view_script.py %s failed" % r["dir"])
+    if not args.no_render:
+        # The rotating square's shape at the end of each run, through its view.py.
+        for r in runs:
+            if r["group"] != "rotating_square":
+                continue
+            directory = os.path.join(out, r["dir"])
+            rc = subprocess.call([PVBATCH, os.path.join(directory, "view.py"), "--screenshot",
+                                  os.path.join(directory, "last_state.png")], cwd=ROOT)
+            if rc != 0:
+                fail("%s/view.py --screenshot failed with exit code %d" % (directory, rc))
+            check_files(directory, ["last_state.png"])
+            r["last_state"] = os.path.join(r["dir"], "last_state.png")
     meta = {"tiny": args.tiny, "runs": runs, "rendered": rendered,
             "paper_commands": PAPER, "simulation_seconds": round(simulated, 1),
             "jobs": args.jobs}
