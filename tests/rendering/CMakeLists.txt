@@ -110,3 +110,21 @@ if(ISPH2_BUILD_PARAVIEW_PLUGIN)
   set_tests_properties("render: pressure-image frame: size, not blank, both panels, colour range"
     PROPERTIES FIXTURES_REQUIRED render_pressure)
 endif()
+
+# compare.py --state: a ParaView state of the scene that loads back (two views on the two
+# runs, animation at the last frame), and --exit-code marking a read run as failed.
+add_test(NAME "render: compare.py --state and --exit-code"
+         COMMAND "${_launch}/isph2-pvbatch" "${_compare}"
+                 --isph2-dir "${_out}/osmesa/isph2" --exit-code isph2=3
+                 --conventional-dir "${_out}/osmesa/conventional"
+                 --out "${_out}/state" --no-video --state ${_small})
+set_tests_properties("render: compare.py --state and --exit-code"
+  PROPERTIES FIXTURES_REQUIRED render_osmesa FIXTURES_SETUP render_state TIMEOUT 300
+             ENVIRONMENT_MODIFICATION "${_no_display}"
+             PASS_REGULAR_EXPRESSION "isph2 ended at t = [0-9.]+ s \\(numerical failure\\).*compare: wrote [^\n]*compare.pvsm")
+add_test(NAME "render: compare.pvsm loads back"
+         COMMAND "${_launch}/isph2-pvbatch" "${_here}/check_state.py"
+                 "${_out}/state/compare.pvsm" "${_out}/state/compare.json")
+set_tests_properties("render: compare.pvsm loads back"
+  PROPERTIES FIXTURES_REQUIRED render_state ENVIRONMENT_MODIFICATION "${_no_display}"
+             PASS_REGULAR_EXPRESSION "state ok")
