@@ -128,3 +128,23 @@ add_test(NAME "render: compare.pvsm loads back"
 set_tests_properties("render: compare.pvsm loads back"
   PROPERTIES FIXTURES_REQUIRED render_state ENVIRONMENT_MODIFICATION "${_no_display}"
              PASS_REGULAR_EXPRESSION "state ok")
+
+# A run's ParaView script (pvpython/write_view_script.py): written, then run by pvbatch to a
+# screenshot of more than 10 kB.
+add_test(NAME "render: write_view_script.py writes a view.py"
+         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/pvpython/write_view_script.py"
+                 "${_out}/osmesa/isph2")
+set_tests_properties("render: write_view_script.py writes a view.py"
+  PROPERTIES FIXTURES_REQUIRED render_osmesa FIXTURES_SETUP render_view_script)
+add_test(NAME "render: view.py renders the run's last state"
+         COMMAND "${_launch}/isph2-pvbatch" "${_out}/osmesa/isph2/view.py"
+                 --screenshot "${_out}/osmesa/isph2/view.png")
+set_tests_properties("render: view.py renders the run's last state"
+  PROPERTIES FIXTURES_REQUIRED render_view_script FIXTURES_SETUP render_view_png
+             ENVIRONMENT_MODIFICATION "${_no_display}")
+add_test(NAME "render: view.py screenshot is not empty"
+         COMMAND /usr/bin/python3 -c
+                 "import os, sys; p = sys.argv[1]; sys.exit(0 if os.path.getsize(p) > 10000 else 'small: ' + p)"
+                 "${_out}/osmesa/isph2/view.png")
+set_tests_properties("render: view.py screenshot is not empty"
+  PROPERTIES FIXTURES_REQUIRED render_view_png)
