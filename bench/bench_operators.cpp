@@ -1,5 +1,5 @@
 // Operator benchmark: error and cost per resolution per operator, one and two threads.
-// Prints the first column of the speed/accuracy table (README "Operator cost and accuracy").
+// Prints the first column of the speed/accuracy table (docs/core.md, "Operator cost and accuracy").
 // Usage: isph2_bench_operators [max_n]   (default 400: up to 400 x 400 = 160,000 particles)
 //        isph2_bench_operators --table [max_n] [kernel:h_over_dx ...]   (default max_n 200)
 // --table prints one CSV row per (kernel, h/dx, resolution, operator): relative RMS error on

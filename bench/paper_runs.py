@@ -60,7 +60,7 @@ RUNS = {
                                    "criterion, to t = 1.2 s (long)"),
 }
 # Not in the default set: 40,000 particles and 10,000-30,000 steps of 1e-4 s, about 1-2 h of
-# wall time each on 2 threads (README); run them with --only.
+# wall time each on 2 threads (docs/solver_status.md); run them with --only.
 LONG = {"rotating_square_5mm_isph2", "rotating_square_5mm_no_det"}
 # Shorter runs of the other cases, for the cost per phase of each case and scheme.
 for _scheme in ("isph2", "conventional"):

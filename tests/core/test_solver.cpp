@@ -1,5 +1,5 @@
 // The projection solver on problems with a known answer (fast versions; the long runs are
-// documented commands, see README "Validation").
+// documented commands, see docs/testing.md).
 #include "cases/scene_builder.hpp"
 #include "pressure/linear_solver.hpp"
 #include "solver/initial_fields.hpp"

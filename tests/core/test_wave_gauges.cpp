@@ -107,7 +107,7 @@ TEST_CASE("a coarse short flume: the Goring paddle follows its law and the crest
   std::vector<double> t, crest_x, crest_eta;
   double gauge_max = 0.0;
   // To 3.2 s: the paddle stopped at 2.7 s, and at this resolution the disordered water it leaves
-  // behind breaks down near 3.8 s (README, solver status).
+  // behind breaks down near 3.8 s (docs/solver_status.md).
   while (sim.state().time < 3.2) {
     sim.step();
     const auto row = observeSolitaryWave(d, sim.state());
