@@ -423,7 +423,7 @@ def write_report(a, sections, results, seconds, cpu, partial, reused):
              "earlier ones, `--results`; load average %.1f at its start, %.1f now, on %d "
              "cores), isph2 binary sha256 %s%s. A cell says whether the run survives to the row's end time, "
              "fails (exit 3: the first failed check, when; the check names are those of the "
-             "the fault checks of docs/usage.md), is rejected as invalid input (exit 2) or times out, "
+             "fault checks in docs/usage.md), is rejected as invalid input (exit 2) or times out, "
              "with the run's CPU seconds. Each row of the rotating square and the dam break "
              "changes one setting from the section's base row. The column \"scheme keys\" lists "
              "the keys the case file sets in [scheme] on top of each scheme's preset "
