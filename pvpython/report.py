@@ -103,7 +103,8 @@ def mark_stop(ax, line, run, x, y):
 
 
 LABEL = {"isph2": "I-SPH(2)", "conventional": "conventional ISPH",
-         "isph2_without_detL": "I-SPH(2) without det L (Marrone only)"}
+         "isph2_without_detL": "I-SPH(2) without det L (Marrone only)",
+         "sph2_without_surface_improvements": "SPH(2) without the surface improvements"}
 
 
 # --- dam break ---------------------------------------------------------------------------

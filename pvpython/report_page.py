@@ -37,9 +37,11 @@ def verdict(group, facts):
     """(reproduced?, the rule, a caveat): a fixed rule on this run's numbers."""
     if group == "dam_break":
         f = facts.get("isph2", {})
-        ok = not f.get("stopped") and f.get("hit") is not None
+        v = facts.get("sph2_without_surface_improvements", {})
+        ok = not f.get("stopped") and f.get("hit") is not None and bool(v.get("stopped"))
         return ok, ("I-SPH(2) reaches the end of the run without a numerical failure and its "
-                    "front reaches the far wall"), ""
+                    "front reaches the far wall; the SPH(2) operators without the surface "
+                    "improvements stop on a numerical failure"), ""
     if group == "rotating_square":
         f, v = facts.get("isph2", {}), facts.get("isph2_without_detL", {})
         isph2_ok = not f.get("stopped") and f.get("broke") is None

@@ -36,6 +36,11 @@ RUNS = [
     ("dam_break", "isph2", "cases/dam_break.toml", "isph2", ["resolution.dx=0.01"], 2.0),
     ("dam_break", "conventional", "cases/dam_break.toml", "conventional",
      ["resolution.dx=0.01"], 2.0),
+    # The paper's "SPH(2) alone": its operators without the surface improvements (Marrone's
+    # detection only, the corrected divergence also next to the surface).
+    ("dam_break", "sph2_without_surface_improvements", "cases/dam_break.toml", "isph2",
+     ["resolution.dx=0.01", "scheme.surface.method=marrone", "scheme.divergence=corrected"],
+     2.0),
     ("martin_moyce", "isph2", "cases/dam_break_mm2.toml", "isph2", [], None),
     ("martin_moyce", "conventional", "cases/dam_break_mm2.toml", "conventional", [], None),
     ("rotating_square", "isph2", "cases/rotating_square.toml", "isph2",
@@ -59,7 +64,8 @@ TINY = {  # group: (extra overrides, until)
 }
 # The paper's resolution of each group (the page prints these commands).
 PAPER = {
-    "dam_break": "build/bin/isph2 run cases/dam_break.toml --scheme SCHEME --out DIR"
+    "dam_break": "build/bin/isph2 run cases/dam_break.toml --scheme SCHEME [--set "
+                 "scheme.surface.method=marrone --set scheme.divergence=corrected] --out DIR"
                  "   # dx 5 mm, dt 5e-4 s, to t = 3 s",
     "martin_moyce": "build/bin/isph2 run cases/dam_break_mm2.toml --scheme SCHEME "
                     "--set resolution.dx=0.005 --out DIR",
