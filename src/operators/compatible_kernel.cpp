@@ -23,7 +23,7 @@ struct Layout {
 };
 
 Layout layout(const Geometry& g, std::span<const Kind> kind,
-              std::span<const std::uint8_t> surface) {
+              std::span<const std::uint8_t> surface, double reach) {
   Layout l;
   const auto& nl = g.neighbours;
   l.row.assign(kind.size(), -1);
@@ -36,7 +36,8 @@ Layout layout(const Geometry& g, std::span<const Kind> kind,
   l.pair.assign(nl.pairCount(), -1);
   for (std::size_t k = 0; k < kind.size(); ++k)
     for (std::size_t p = nl.offsets[k]; p < nl.offsets[k + 1]; ++p)
-      if (nl.indices[p] > k && (l.row[k] >= 0 || l.row[nl.indices[p]] >= 0))
+      if (nl.indices[p] > k && (l.row[k] >= 0 || l.row[nl.indices[p]] >= 0) &&
+          g.r_ij[p].norm() < reach)
         l.pair[p] = l.pairs++;
   for (std::size_t k = 0; k < kind.size(); ++k)
     for (std::size_t p = nl.offsets[k]; p < nl.offsets[k + 1]; ++p) {
@@ -54,10 +55,15 @@ Layout layout(const Geometry& g, std::span<const Kind> kind,
 
 } // namespace
 
-void buildCompatibleKernel(const Geometry& g, std::span<const Kind> kind,
-                           std::span<const std::uint8_t> free_surface, CompatibleKernel& out) {
+namespace {
+
+/// The least-norm corrections on the pairs closer than reach * support; false when the
+/// constraints cannot all be met with those pairs (singular system).
+bool solveCorrections(const Geometry& g, std::span<const Kind> kind,
+                      std::span<const std::uint8_t> free_surface, double reach,
+                      CompatibleKernel& out) {
   const auto& nl = g.neighbours;
-  const Layout l = layout(g, kind, free_surface);
+  const Layout l = layout(g, kind, free_surface, reach * g.support);
   const double h = g.h;
   // K0: the symmetrised corrected gradient (L_k^-1 + L_j^-1) grad w_kj / 2, antisymmetric.
   out.K.resize(nl.pairCount());
@@ -108,7 +114,7 @@ void buildCompatibleKernel(const Geometry& g, std::span<const Kind> kind,
   // CHOLMOD's supernodal factorisation: 6 rows per particle coupled over two kernel radii.
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(N);
   if (llt.info() != Eigen::Success)
-    throw std::runtime_error("compatible kernel: the constraint system is singular");
+    return false;
   const Eigen::VectorXd y = llt.solve(r);
   const Eigen::VectorXd d = Eigen::SparseMatrix<double>(CW.transpose()) * y;
   out.consistency_error = out.sum_error = 0.0;
@@ -129,6 +135,19 @@ void buildCompatibleKernel(const Geometry& g, std::span<const Kind> kind,
     if (!free_surface[k])
       out.sum_error = std::max(out.sum_error, h * sum.norm());
   }
+  return true;
+}
+
+} // namespace
+
+void buildCompatibleKernel(const Geometry& g, std::span<const Kind> kind,
+                           std::span<const std::uint8_t> free_surface, CompatibleKernel& out) {
+  // Corrections on the closer pairs only: the constraint system is then 4x cheaper to
+  // factorise (1,908-particle tank), and close pairs are where the weight puts them anyway.
+  // At 0.5 support the constraints could not all be met near corners; all pairs then.
+  if (!solveCorrections(g, kind, free_surface, 0.6, out) &&
+      !solveCorrections(g, kind, free_surface, 1.0, out))
+    throw std::runtime_error("compatible kernel: the constraints cannot be met (singular system)");
 }
 
 } // namespace isph2

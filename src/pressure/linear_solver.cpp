@@ -3,6 +3,7 @@
 #include "pressure/ilu0.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 
 #include <cmath>
@@ -91,6 +92,36 @@ private:
   Eigen::UmfPackLU<Eigen::SparseMatrix<double, Eigen::ColMajor, int>> solver_;
 };
 
+/// CHOLMOD's supernodal Cholesky for a symmetric positive-definite matrix (the composite
+/// PPE, pressure/composite_ppe.hpp); the symbolic analysis is redone every compute() since
+/// the neighbours change.
+class Cholmod final : public LinearSolver {
+public:
+  explicit Cholmod(const LinearSolverSettings& s) : settings_(s) {}
+  void compute(const SparseMatrix& A) override {
+    A_ = &A;
+    column_major_ = A;
+    solver_.compute(column_major_);
+  }
+  SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (solver_.info() != Eigen::Success) {
+      SolveReport r;
+      r.message = "CHOLMOD factorisation failed (matrix not symmetric positive definite? "
+                  "cholmod is for scheme.ppe_laplacian = \"composite\")";
+      return r;
+    }
+    x = solver_.solve(b);
+    return finalReport(*A_, b, x, 1, settings_.tolerance);
+  }
+  std::string name() const override { return "cholmod"; }
+
+private:
+  LinearSolverSettings settings_;
+  const SparseMatrix* A_ = nullptr;
+  Eigen::SparseMatrix<double, Eigen::ColMajor, int> column_major_;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double, Eigen::ColMajor, int>> solver_;
+};
+
 } // namespace
 
 std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& settings) {
@@ -105,6 +136,7 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& setti
     return std::make_unique<EigenBicgstab<Eigen::DiagonalPreconditioner<double>>>(
         settings, "bicgstab_diagonal");
   case LinearSolverKind::Umfpack: return std::make_unique<Umfpack>(settings);
+  case LinearSolverKind::Cholmod: return std::make_unique<Cholmod>(settings);
   }
   return nullptr;
 }

@@ -31,11 +31,12 @@ constexpr EnumNames<GradientKernel, 4> gradient_kernels{
      {GradientKernel::Corrected, "corrected"},
      {GradientKernel::Sph2, "sph2"},
      {GradientKernel::Compatible, "compatible"}}};
-constexpr EnumNames<LinearSolverKind, 4> solvers{
+constexpr EnumNames<LinearSolverKind, 5> solvers{
     {{LinearSolverKind::BicgstabIlut, "bicgstab_ilut"},
      {LinearSolverKind::BicgstabDiagonal, "bicgstab_diagonal"},
      {LinearSolverKind::Umfpack, "umfpack"},
-     {LinearSolverKind::BicgstabIlu0, "bicgstab_ilu0"}}};
+     {LinearSolverKind::BicgstabIlu0, "bicgstab_ilu0"},
+     {LinearSolverKind::Cholmod, "cholmod"}}};
 constexpr EnumNames<ViscousLaplacian, 2> viscous_laplacians{
     {{ViscousLaplacian::Sph2, "sph2"}, {ViscousLaplacian::Morris, "morris"}}};
 

@@ -27,7 +27,7 @@ enum class PressureGradientForm { Difference, Symmetric };
 /// divergence both consistent).
 enum class GradientKernel { Standard, Corrected, Sph2, Compatible };
 /// New kinds go last: the ParaView filter (vtkISPH2Step) numbers them in this order.
-enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack, BicgstabIlu0 };
+enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack, BicgstabIlu0, Cholmod };
 /// Laplacian of velocity in the viscous term.
 enum class ViscousLaplacian { Sph2, Morris };
 
@@ -68,7 +68,10 @@ struct PpeSettings {
   bool clamp_negative_pressure = false;
   /// The composite PPE's penalty on pressure differences, relative to its G^T W G part
   /// (pressure/composite_ppe.hpp): keeps the pressure modes the gradient does not see out.
-  double composite_penalty = 1e-3;
+  /// It biases the smooth pressure: the rotating square's centre pressure after one step at
+  /// dx 1 cm is -0.0489 / -0.1201 / -0.1431 / -0.1434 rho omega^2 L^2 (exact -0.1473) with
+  /// 1e-2 / 1e-3 / 1e-5 / 1e-6, and 1e-8 gives what 1e-6 does; so 1e-6.
+  double composite_penalty = 1e-6;
   void validate() const;
 };
 
