@@ -1,0 +1,152 @@
+// The projection's stability and consistency at a frozen configuration (solver/projection_probe,
+// operators/compatible_kernel, pressure/composite_ppe; docs/projection_stability.md).
+#include "cases/scene_builder.hpp"
+#include "operators/basic_operators.hpp"
+#include "operators/compatible_kernel.hpp"
+#include "solver/projection_probe.hpp"
+#include "solver/simulation.hpp"
+#include "surface/free_surface.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace isph2;
+
+namespace {
+
+/// The paper's rotating square (no walls, no gravity), coarse and disordered.
+CaseDefinition rotatingSquare(double dx, double disorder) {
+  CaseDefinition d;
+  d.name = "rotating square test";
+  d.dx = dx;
+  d.fluid.push_back({Vec2(-0.5, -0.5), Vec2(1.0, 1.0)});
+  d.domain_lo = Vec2(-2.5, -2.5);
+  d.domain_hi = Vec2(2.5, 2.5);
+  d.initial.velocity = InitialVelocity::RigidRotation;
+  d.initial.omega = 1.0;
+  d.initial.pressure = InitialPressure::RotatingSquareSeries;
+  d.initial.disorder = disorder;
+  d.time.dt = 1e-3;
+  return d;
+}
+
+CaseDefinition stillWater(double dx, double disorder) {
+  CaseDefinition d;
+  d.name = "still water test";
+  d.dx = dx;
+  d.tank = Tank{0.4, 0.4};
+  d.fluid.push_back({Vec2::Zero(), Vec2(0.4, 0.25)});
+  d.domain_lo = Vec2(-0.1, -0.1);
+  d.domain_hi = Vec2(0.5, 0.8);
+  d.physics.gravity = Vec2(0.0, -9.81);
+  d.initial.pressure = InitialPressure::Hydrostatic;
+  d.initial.disorder = disorder;
+  d.time.dt = 1e-3;
+  return d;
+}
+
+void useCompositeProjection(CaseDefinition& d) {
+  d.scheme.ppe.laplacian = PpeLaplacian::Composite;
+  d.scheme.gradient_kernel = GradientKernel::Compatible;
+  d.scheme.solver.kind = LinearSolverKind::Cholmod;
+}
+
+ProjectionProbe probeAtStart(const CaseDefinition& d) {
+  Simulation sim(d, buildParticles(d));
+  return ProjectionProbe(sim.freezeProjection());
+}
+
+} // namespace
+
+TEST_CASE("compatible kernel: antisymmetric, exact for linear fields, zero sums at the "
+          "pressure unknowns on a disordered square with a free surface",
+          "[projection]") {
+  const CaseDefinition d = rotatingSquare(0.05, 0.25);
+  const ParticleSet p = buildParticles(d);
+  const Kernel kernel = makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx);
+  const Geometry g = buildGeometry(p.position, p.volume, kernel);
+  std::vector<std::uint8_t> candidate(p.size(), 1);
+  const SurfaceResult surface = detectFreeSurface(g, d.scheme.surface, candidate);
+  CompatibleKernel c;
+  buildCompatibleKernel(g, p.kind, surface.free_surface, c);
+  INFO("moment error " << c.consistency_error << ", sum error " << c.sum_error);
+  CHECK(c.consistency_error < 1e-9);
+  CHECK(c.sum_error < 1e-9);
+  double asymmetry = 0.0;
+  const auto& nl = g.neighbours;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    for (std::size_t a = nl.offsets[k]; a < nl.offsets[k + 1]; ++a) {
+      const std::uint32_t j = nl.indices[a];
+      for (std::size_t b = nl.offsets[j]; b < nl.offsets[j + 1]; ++b)
+        if (nl.indices[b] == k)
+          asymmetry = std::max(asymmetry, (c.K[a] + c.K[b]).norm());
+    }
+  CHECK(asymmetry < 1e-9);
+  // G and D exact for linear fields everywhere, the surface included.
+  std::vector<double> phi(p.size());
+  std::vector<Vec2> v(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    phi[i] = 2.0 * p.position[i].x() - 3.0 * p.position[i].y() + 1.0;
+    v[i] = Vec2(0.5 * p.position[i].x() + 2.0 * p.position[i].y(), p.position[i].x() + 1.5);
+  }
+  const std::vector<Vec2> grad = gradientWithKernel(g, phi, c.K);
+  const std::vector<double> div = divergenceWithKernel(g, v, c.K);
+  double grad_error = 0.0, div_error = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    grad_error = std::max(grad_error, (grad[i] - Vec2(2.0, -3.0)).norm());
+    div_error = std::max(div_error, std::abs(div[i] - 0.5));
+  }
+  CHECK(grad_error < 1e-8);
+  CHECK(div_error < 1e-8);
+}
+
+TEST_CASE("projection probe: the paper's projection amplifies on disordered particles, the "
+          "composite projection with the compatible kernel does not and keeps rigid motions",
+          "[projection]") {
+  CaseDefinition d = rotatingSquare(0.05, 0.25);
+  const ProjectionProbe paper = probeAtStart(d);
+  const SpectrumReport growing = projectionSpectrum(paper, 1);
+  INFO("paper's projection: radius " << growing.radius);
+  CHECK(growing.radius > 1.0 + 1e-4); // the probe sees the amplification the issue measured
+  CHECK(projectionQuality(paper).rotation_change < 1e-12); // consistent, though amplifying
+
+  useCompositeProjection(d);
+  const ProjectionProbe composite = probeAtStart(d);
+  const SpectrumReport r = projectionSpectrum(composite, 1, 2000);
+  const ProjectionQuality q = projectionQuality(composite);
+  INFO("composite: radius " << r.radius << " (" << r.method << "), |P| " << r.norm2
+                            << ", idempotence " << q.idempotence << ", uniform "
+                            << q.uniform_change << ", rotation " << q.rotation_change);
+  CHECK(r.radius <= 1.0 + 1e-9);
+  CHECK(r.above_one == 0);
+  CHECK(r.norm2 <= 1.0 + 1e-9);
+  CHECK(q.uniform_change < 1e-9);
+  CHECK(q.rotation_change < 1e-9);
+  CHECK(q.divergence_left < 0.01);
+}
+
+TEST_CASE("composite projection: disordered still water gains no energy and keeps the lattice "
+          "tank hydrostatic",
+          "[projection]") {
+  CaseDefinition d = stillWater(0.04, 0.25);
+  useCompositeProjection(d);
+  Simulation sim(d, buildParticles(d));
+  const double e0 = sim.step().total_energy;
+  double highest = e0;
+  for (int s = 0; s < 150; ++s)
+    highest = std::max(highest, sim.step().total_energy);
+  INFO("total energy " << e0 << " -> highest " << highest);
+  CHECK(highest <= e0 * (1.0 + 1e-5));
+
+  CaseDefinition lattice = stillWater(0.04, 0.0);
+  useCompositeProjection(lattice);
+  Simulation rest(lattice, buildParticles(lattice));
+  for (int s = 0; s < 100; ++s)
+    rest.step();
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < rest.state().size(); ++i)
+    fastest = std::max(fastest, rest.state().velocity[i].norm());
+  INFO("lattice tank: fastest particle " << fastest << " m/s after 0.1 s");
+  CHECK(fastest < 1e-3);
+}
