@@ -112,7 +112,9 @@ bool solveCorrections(const Geometry& g, std::span<const Kind> kind,
   const Eigen::SparseMatrix<double> CW = C * weight.asDiagonal();
   const Eigen::SparseMatrix<double> N = CW * Eigen::SparseMatrix<double>(C.transpose());
   // CHOLMOD's supernodal factorisation: 6 rows per particle coupled over two kernel radii.
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(N);
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  llt.cholmod().print = 0; // a singular system is an expected outcome here, not a warning
+  llt.compute(N);
   if (llt.info() != Eigen::Success)
     return false;
   const Eigen::VectorXd y = llt.solve(r);

@@ -56,8 +56,8 @@ void mapPressures(const PpeSystem& s, const PpeInputs& in, CompositePpe& c) {
 } // namespace
 
 void assembleCompositePpe(const Geometry& g, std::span<const Vec2> K, const PpeSystem& standard,
-                          const PpeInputs& in, std::span<const Vec2> velocity, double eps,
-                          CompositePpe& c) {
+                          const PpeInputs& in, std::span<const Vec2> velocity,
+                          std::span<const double> source, double eps, CompositePpe& c) {
   if (K.size() != g.neighbours.pairCount())
     throw std::invalid_argument("assembleCompositePpe: kernel does not match the neighbours");
   mapPressures(standard, in, c);
@@ -111,6 +111,10 @@ void assembleCompositePpe(const Geometry& g, std::span<const Vec2> K, const PpeS
   const double rho_over_dt = in.density / in.dt;
   c.b = ColSparse(GT.transpose()) * (w.asDiagonal() * (rho_over_dt * v - G * c.e0)) -
         (eps * scale) * (ColSparse(BT.transpose()) * (cw.asDiagonal() * (B * c.e0)));
+  if (!source.empty())
+    for (std::size_t i = 0; i < n; ++i)
+      if (c.unknown_of[i] >= 0)
+        c.b[c.unknown_of[i]] -= g.volume[i] * source[i];
 }
 
 void compositePressure(const CompositePpe& c, const Eigen::VectorXd& x, std::span<double> p) {

@@ -30,10 +30,12 @@ struct CompositePpe {
 };
 
 /// Builds the composite system from the standard one (its roles, wall rows and right-hand
-/// side supply T and e0). `eps` is relative to the mean diagonal of G_T^T W G_T.
+/// side supply T and e0). `eps` is relative to the mean diagonal of G_T^T W G_T. `source`
+/// (per particle, or empty) is a further source of lap p = s, e.g. the density-invariance
+/// term: it enters as -V s per unknown (G_T^T W G_T is about -V lap).
 void assembleCompositePpe(const Geometry& g, std::span<const Vec2> K, const PpeSystem& standard,
-                          const PpeInputs& in, std::span<const Vec2> velocity, double eps,
-                          CompositePpe& out);
+                          const PpeInputs& in, std::span<const Vec2> velocity,
+                          std::span<const double> source, double eps, CompositePpe& out);
 
 /// p = T x + e0 for every particle.
 void compositePressure(const CompositePpe& c, const Eigen::VectorXd& x, std::span<double> p);

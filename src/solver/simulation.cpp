@@ -193,7 +193,7 @@ struct Simulation::Impl {
     assemblePpe(geometry, stencil, ppeInputs(), pressureSource(), ppe);
     if (def.scheme.ppe.laplacian == PpeLaplacian::Composite)
       assembleCompositePpe(geometry, gradientKernelOfStep(), ppe, ppeInputs(), next.velocity,
-                           def.scheme.ppe.composite_penalty, composite);
+                           densitySource(), def.scheme.ppe.composite_penalty, composite);
   }
 
   /// The per-pair kernel of the difference-form pressure gradient.
@@ -336,23 +336,28 @@ struct Simulation::Impl {
     std::vector<double> div =
         velocityDivergence(geometry, def.scheme, v,
                            {next.kind, mirror, next.free_surface, near_surface_det, compatible.K});
-    const double rho0 = def.physics.density, dt = def.time.dt, alpha = def.scheme.ppe.alpha;
-    std::vector<double> rho_star;
-    if (alpha > 0.0)
-      rho_star = summationDensity(next.mass);
-    for (std::size_t i = 0; i < div.size(); ++i) {
-      div[i] *= rho0 / dt;
-      // Near a free surface (det L <= near_surface_det) only compression counts: there the
-      // kernel sum is short of rho_ref by construction (missing neighbours), and acting on
-      // that deficit would pull the surface layers inwards.
-      if (alpha > 0.0) {
-        double deviation = rho_ref - rho_star[i];
-        if (geometry.det_L[i] <= near_surface_det)
-          deviation = std::min(0.0, deviation);
-        div[i] += alpha * deviation / (dt * dt);
-      }
-    }
+    const std::vector<double> density = densitySource();
+    for (std::size_t i = 0; i < div.size(); ++i)
+      div[i] = div[i] * def.physics.density / def.time.dt + (density.empty() ? 0.0 : density[i]);
     return div;
+  }
+
+  /// alpha (rho_ref - rho*) / dt^2 per particle, or empty when alpha = 0. Near a free surface
+  /// (det L <= near_surface_det) only compression counts: there the kernel sum is short of
+  /// rho_ref by construction (missing neighbours), and acting on that deficit would pull the
+  /// surface layers inwards.
+  std::vector<double> densitySource() const {
+    const double dt = def.time.dt, alpha = def.scheme.ppe.alpha;
+    if (!(alpha > 0.0))
+      return {};
+    std::vector<double> s = summationDensity(next.mass);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      double deviation = rho_ref - s[i];
+      if (geometry.det_L[i] <= near_surface_det)
+        deviation = std::min(0.0, deviation);
+      s[i] = alpha * deviation / (dt * dt);
+    }
+    return s;
   }
 
   /// rho_i = m_i w(0) + sum_j m_j w_ij on the current geometry.

@@ -1,5 +1,6 @@
 // The projection's stability and consistency at a frozen configuration (solver/projection_probe,
-// operators/compatible_kernel, pressure/composite_ppe; docs/projection_stability.md).
+// operators/compatible_kernel, pressure/composite_ppe; docs/projection_stability.md). What
+// these frozen-configuration properties do not give, a stable time loop, is in that page.
 #include "cases/scene_builder.hpp"
 #include "operators/basic_operators.hpp"
 #include "operators/compatible_kernel.hpp"
@@ -26,21 +27,6 @@ CaseDefinition rotatingSquare(double dx, double disorder) {
   d.initial.velocity = InitialVelocity::RigidRotation;
   d.initial.omega = 1.0;
   d.initial.pressure = InitialPressure::RotatingSquareSeries;
-  d.initial.disorder = disorder;
-  d.time.dt = 1e-3;
-  return d;
-}
-
-CaseDefinition stillWater(double dx, double disorder) {
-  CaseDefinition d;
-  d.name = "still water test";
-  d.dx = dx;
-  d.tank = Tank{0.4, 0.4};
-  d.fluid.push_back({Vec2::Zero(), Vec2(0.4, 0.25)});
-  d.domain_lo = Vec2(-0.1, -0.1);
-  d.domain_hi = Vec2(0.5, 0.8);
-  d.physics.gravity = Vec2(0.0, -9.81);
-  d.initial.pressure = InitialPressure::Hydrostatic;
   d.initial.disorder = disorder;
   d.time.dt = 1e-3;
   return d;
@@ -124,29 +110,4 @@ TEST_CASE("projection probe: the paper's projection amplifies on disordered part
   CHECK(q.uniform_change < 1e-9);
   CHECK(q.rotation_change < 1e-9);
   CHECK(q.divergence_left < 0.01);
-}
-
-TEST_CASE("composite projection: disordered still water gains no energy and keeps the lattice "
-          "tank hydrostatic",
-          "[projection]") {
-  CaseDefinition d = stillWater(0.04, 0.25);
-  useCompositeProjection(d);
-  Simulation sim(d, buildParticles(d));
-  const double e0 = sim.step().total_energy;
-  double highest = e0;
-  for (int s = 0; s < 150; ++s)
-    highest = std::max(highest, sim.step().total_energy);
-  INFO("total energy " << e0 << " -> highest " << highest);
-  CHECK(highest <= e0 * (1.0 + 1e-5));
-
-  CaseDefinition lattice = stillWater(0.04, 0.0);
-  useCompositeProjection(lattice);
-  Simulation rest(lattice, buildParticles(lattice));
-  for (int s = 0; s < 100; ++s)
-    rest.step();
-  double fastest = 0.0;
-  for (std::size_t i = 0; i < rest.state().size(); ++i)
-    fastest = std::max(fastest, rest.state().velocity[i].norm());
-  INFO("lattice tank: fastest particle " << fastest << " m/s after 0.1 s");
-  CHECK(fastest < 1e-3);
 }

@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""The projection's one-step stability table (docs/projection_stability.md): `isph2 analyse`
+on frozen configurations of the paper's cases, for the paper's projection and the
+alternatives, one row each: spectral radius of the velocity map v* -> v^{n+1}, where its
+leading mode lives, the divergence it leaves, and how much it changes a uniform flow and a
+rigid rotation (both must pass unchanged where there are no walls).
+
+    /usr/bin/python3 bench/projection_stability.py [--quick] [--out FILE.md]
+
+--quick: the coarse configurations only (a few minutes). Build first (scripts/build.sh).
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ISPH2 = os.path.join(ROOT, "build", "bin", "isph2")
+
+VARIANTS = {
+    "paper (I-SPH(2))": [],
+    "conventional": ["--scheme", "conventional"],
+    "corrected divergence everywhere": ["--set", "scheme.divergence=corrected"],
+    "adjoint divergence": ["--set", "scheme.divergence=adjoint"],
+    "adjoint, difference form": ["--set", "scheme.divergence=adjoint_difference"],
+    "composite, corrected kernel": ["--set", "scheme.ppe_laplacian=composite",
+                                    "--set", "solver.type=cholmod"],
+    "composite, compatible kernel": ["--set", "scheme.ppe_laplacian=composite",
+                                     "--set", "scheme.gradient_kernel=compatible",
+                                     "--set", "solver.type=cholmod"],
+}
+
+QUICK = [
+    ("still water, disorder 0.25 dx", "cases/hydrostatic.toml",
+     ["--set", "initial.disorder=0.25"], 0.0),
+    ("still water, lattice", "cases/hydrostatic.toml", [], 0.0),
+    ("rotating square 2 cm, t = 0", "cases/rotating_square.toml",
+     ["--set", "resolution.dx=0.02"], 0.0),
+    ("rotating square 2 cm, disorder 0.25 dx", "cases/rotating_square.toml",
+     ["--set", "resolution.dx=0.02", "--set", "initial.disorder=0.25"], 0.0),
+]
+FULL = QUICK + [
+    ("rotating square 2 cm, t = 1.0 s", "cases/rotating_square.toml",
+     ["--set", "resolution.dx=0.02", "--set", "time.dt=1e-3"], 1.0),
+    ("rotating square 2 cm, t = 1.3 s", "cases/rotating_square.toml",
+     ["--set", "resolution.dx=0.02", "--set", "time.dt=1e-3"], 1.3),
+    ("dam break 2 cm at the impact, t = 0.35 s", "cases/dam_break_mm2.toml",
+     ["--set", "resolution.dx=0.02"], 0.35),
+    ("rotating square 5 mm, t = 0", "cases/rotating_square.toml", [], 0.0),
+]
+
+
+def analyse(case, extra, at, variant):
+    cmd = [ISPH2, "analyse", os.path.join(ROOT, case), "--modes", "1", "--at", str(at)]
+    cmd += extra + variant
+    env = dict(os.environ, OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "passive"))
+    start = time.time()
+    run = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    seconds = time.time() - start
+    out = run.stdout + run.stderr
+    if run.returncode != 0:
+        last = out.strip().splitlines()[-1] if out.strip() else "exit %d" % run.returncode
+        return {"error": last.replace("isph2: error: ", ""), "seconds": seconds}
+    row = {"seconds": seconds}
+    m = re.search(r"spectral radius ([0-9.]+).*?: (\d+)", out)
+    row["radius"], row["above"] = float(m.group(1)), int(m.group(2))
+    m = re.search(r"divergence left \|D P v\| / \|D v\| = ([0-9.]+)", out)
+    row["div_left"] = float(m.group(1))
+    m = re.search(r"uniform flow changed by ([0-9.e+-]+), rigid rotation by ([0-9.e+-]+)", out)
+    row["uniform"], row["rotation"] = float(m.group(1)), float(m.group(2))
+    m = re.search(r"surface (\d+) %, det L band (\d+) %, near wall (\d+) %, interior (\d+) %", out)
+    row["where"] = "surface %s, band %s, wall %s, interior %s %%" % m.groups() if m else ""
+    return row
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true", help="coarse configurations only")
+    parser.add_argument("--out", help="write the Markdown table to this file")
+    args = parser.parse_args()
+    if not os.path.exists(ISPH2):
+        sys.exit("projection_stability.py: %s not found: build first (sh scripts/build.sh)" % ISPH2)
+    lines = ["| configuration | projection | spectral radius | leading mode | divergence left | "
+             "uniform flow changed | rotation changed | s |", "|---|---|---|---|---|---|---|---|"]
+    for label, case, extra, at in (QUICK if args.quick else FULL):
+        for name, variant in VARIANTS.items():
+            r = analyse(case, extra, at, variant)
+            if "error" in r:
+                line = "| %s | %s | %s | | | | | %.0f |" % (label, name, r["error"], r["seconds"])
+            else:
+                line = "| %s | %s | %.6f | %s | %.4f | %.2e | %.2e | %.0f |" % (
+                    label, name, r["radius"], r["where"], r["div_left"], r["uniform"],
+                    r["rotation"], r["seconds"])
+            print(line, flush=True)
+            lines.append(line)
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
