@@ -13,11 +13,11 @@ add_library(isph2_core STATIC
   operators/geometry.cpp
   operators/basic_operators.cpp
   operators/sph2_operators.cpp
-  operators/point_cloud.cpp
+  pointcloud/point_cloud.cpp
   operators/compatible_kernel.cpp
   surface/free_surface.cpp
-  solver/scheme_settings.cpp
-  solver/initial_fields.cpp
+  settings/scheme_settings.cpp
+  cases/initial_fields.cpp
   solver/step_checks.cpp
   solver/observables.cpp
   solver/wave_gauges.cpp

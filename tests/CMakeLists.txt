@@ -10,3 +10,6 @@ if(ISPH2_BUILD_VTK)
   add_subdirectory(python)
   add_subdirectory(rendering)
 endif()
+# The core's include order (docs/architecture.md, section 2).
+add_test(NAME "core: layering" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.py
+                                       ${PROJECT_SOURCE_DIR}/src)

@@ -4,7 +4,7 @@
 #include "cases/case_definition.hpp"
 #include "cases/case_loader.hpp"
 #include "cases/wavemaker_loader.hpp"
-#include "solver/enum_names.hpp"
+#include "settings/enum_names.hpp"
 
 #include "kernels/kernels.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "neighbours/periodicity.hpp"
 #include "physics/piston.hpp"
-#include "solver/scheme_settings.hpp"
+#include "settings/scheme_settings.hpp"
 
 #include <charconv>
 #include <optional>

@@ -2,7 +2,7 @@
 
 #include "kernels/kernels.hpp"
 #include "neighbours/neighbour_list.hpp"
-#include "solver/initial_fields.hpp"
+#include "cases/initial_fields.hpp"
 
 #include <algorithm>
 #include <cmath>

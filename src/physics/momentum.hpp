@@ -3,7 +3,7 @@
 #pragma once
 
 #include "operators/sph2_operators.hpp"
-#include "solver/scheme_settings.hpp"
+#include "settings/scheme_settings.hpp"
 
 #include <span>
 #include <vector>

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "operators/geometry.hpp"
-#include "solver/scheme_settings.hpp"
+#include "settings/scheme_settings.hpp"
 
 #include <cstddef>
 #include <span>

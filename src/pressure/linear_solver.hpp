@@ -3,7 +3,7 @@
 // exit. A solve that does not converge is reported, never asserted away.
 #pragma once
 
-#include "solver/scheme_settings.hpp"
+#include "settings/scheme_settings.hpp"
 
 #include <Eigen/SparseCore>
 

@@ -1,6 +1,6 @@
 #include "solver/observables.hpp"
 
-#include "solver/initial_fields.hpp"
+#include "cases/initial_fields.hpp"
 #include "solver/solitary_wave.hpp"
 #include "solver/step_checks.hpp"
 

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "operators/geometry.hpp"
-#include "solver/scheme_settings.hpp"
+#include "settings/scheme_settings.hpp"
 
 #include <span>
 #include <vector>

@@ -1,7 +1,7 @@
 // Too few or collinear neighbours: no NaN anywhere, a documented lower-order operator, and
 // a count of how often that happened.
 #include "operators/basic_operators.hpp"
-#include "operators/point_cloud.hpp"
+#include "pointcloud/point_cloud.hpp"
 #include "operators/sph2_operators.hpp"
 #include "surface/free_surface.hpp"
 #include "test_support.hpp"

@@ -2,7 +2,7 @@
 // documented commands, see docs/testing.md).
 #include "cases/scene_builder.hpp"
 #include "pressure/linear_solver.hpp"
-#include "solver/initial_fields.hpp"
+#include "cases/initial_fields.hpp"
 #include "solver/observables.hpp"
 #include "solver/simulation.hpp"
 

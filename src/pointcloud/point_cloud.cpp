@@ -1,4 +1,4 @@
-#include "operators/point_cloud.hpp"
+#include "pointcloud/point_cloud.hpp"
 
 #include "operators/basic_operators.hpp"
 

@@ -1,7 +1,7 @@
-#include "solver/scheme_settings.hpp"
+#include "settings/scheme_settings.hpp"
 
 #include "kernels/kernels.hpp"
-#include "solver/enum_names.hpp"
+#include "settings/enum_names.hpp"
 
 #include <array>
 #include <cmath>

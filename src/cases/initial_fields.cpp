@@ -1,4 +1,4 @@
-#include "solver/initial_fields.hpp"
+#include "cases/initial_fields.hpp"
 
 #include <algorithm>
 #include <cmath>
