@@ -4,7 +4,8 @@ cost growth with particle count, two-thread speed-up, I-SPH(2) against conventio
 the 5 mm dam break to t = 3 s, and memory per particle.
 
     /usr/bin/python3 bench/perf.py [--bin build/bin/isph2] [--out out/perf]
-        [--only profile,output,scaling,threads,memory] [--steps 200] [--square-steps 100]
+        [--only profile,output,scaling,threads,memory,solvers] [--steps 200] [--square-steps 100]
+        [--solvers bicgstab_ilu0,gmres_amg,bicgstab_amg,gmres_amg:5]
         [--repeats 2] [--compare OLD_BIN [--compare-steps 100]]
         [--results bench/results/perf.md]
 
@@ -29,6 +30,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DAM = os.path.join(ROOT, "cases", "dam_break.toml")
 SQUARE = os.path.join(ROOT, "cases", "rotating_square.toml")
 SOLITARY = os.path.join(ROOT, "cases", "solitary_wave.toml")
+DAM_MM2 = os.path.join(ROOT, "cases", "dam_break_mm2.toml")
 PHASES = ["s_neighbours", "s_geometry", "s_predict", "s_surface", "s_assemble", "s_solve",
           "s_correct", "s_shift", "s_diagnostics"]
 # Targets of issue 7.
@@ -261,6 +263,71 @@ def section_memory(a):
     say()
 
 
+def last_observable(out, column):
+    with open(os.path.join(out, "observables.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return float(rows[-1][column]) if rows and column in rows[-1] else float("nan")
+
+
+def solver_args(spec):
+    """'gmres_amg:5' -> solver.type gmres_amg with the AMG hierarchy rebuilt every 5 steps."""
+    kind, _, k = spec.partition(":")
+    args = ["--set", f'solver.type="{kind}"']
+    if k:
+        args += ["--set", f"solver.amg_setup_interval={int(k)}"]
+    return args
+
+
+def section_solvers(a):
+    """Issue 16: PPE solvers against particle count, runs of one case interleaved."""
+    specs = a.solvers.split(",")
+    say(f"## PPE solvers against particle count (I-SPH(2), OMP_NUM_THREADS=1; {load()})")
+    say()
+    say("Per case and dx the solvers run one after the other (same load); a `:k` suffix "
+        "rebuilds the AMG hierarchy every k steps. us/(particle step) divides the mean step "
+        "by all particles (walls and dummies included). Results: relative difference of the "
+        f"last kinetic energy and observable against {specs[0]}.")
+    say()
+    cases = [("dam break mm2", DAM_MM2, 5e-4, a.steps, "front_x"),
+             ("rotating square", SQUARE, 1e-4, a.square_steps, "p_centre")]
+    for label, case, dt, steps, observable in cases:
+        say(f"### {label}, {steps} steps ({load()})")
+        say()
+        say("| dx | particles | solver | ms/step | us/(particle step) | PPE iterations | "
+            f"solve ms | solve share | dKE/KE | d{observable} |")
+        say("|---|---|---|---|---|---|---|---|---|---|")
+        per = {spec: [] for spec in specs}
+        for dx in (0.02, 0.01, 0.005):
+            ref = None
+            for spec in specs:
+                out = os.path.join(a.out, f"solvers_{label[:3]}_{dx}_{spec.replace(':', '_')}")
+                r = run(a.bin, case, out, ["--scheme", "isph2", "--set", f"resolution.dx={dx}",
+                                           "--set", "output.interval=1000", "--set",
+                                           "output.checkpoint_interval=0",
+                                           *solver_args(spec), *steps_args(dt, steps)])
+                r["ke"] = float(r["rows"][-1]["kinetic_energy"])
+                r["obs"] = last_observable(out, observable)
+                ref = ref or r
+                per[spec].append(r)
+                dke = abs(r["ke"] - ref["ke"]) / max(abs(ref["ke"]), 1e-300)
+                dobs = abs(r["obs"] - ref["obs"]) / max(abs(ref["obs"]), 1e-300)
+                say(f"| {dx} | {r['particles']} | {spec} | {r['ms']:.2f} | "
+                    f"{1e3 * r['ms'] / r['particles']:.2f} | {r['iterations']:.1f} | "
+                    f"{r['s_solve']:.2f} | {100 * r['s_solve'] / r['ms']:.0f}% | {dke:.1e} | "
+                    f"{dobs:.1e} |")
+        say()
+        for spec in specs:
+            rs = per[spec]
+            ns = [r["particles"] for r in rs]
+            its = [r["iterations"] for r in rs]
+            say(f"- {spec}: step ~ N^{fit_exponent(ns, [r['ms'] for r in rs]):.2f}, solve ~ "
+                f"N^{fit_exponent(ns, [r['s_solve'] for r in rs]):.2f}, iterations ~ "
+                f"N^{fit_exponent(ns, its):.2f} (finest / coarsest {its[-1] / its[0]:.2f}x)")
+        say()
+    say(f"- load after: {load()}")
+    say()
+
+
 def compare_diagnostics(old, new):
     """'bitwise' or the largest relative difference of the physical diagnostics columns."""
     cols = ["kinetic_energy", "potential_energy", "max_speed", "surface_particles"]
@@ -331,6 +398,8 @@ def main():
     p.add_argument("--compare", help="an older isph2 binary: adds the lever section")
     p.add_argument("--compare-steps", type=int, default=100,
                    help="dam-break steps of the lever runs (rotating square: a fifth)")
+    p.add_argument("--solvers", default="bicgstab_ilu0,gmres_amg,bicgstab_amg,gmres_amg:5",
+                   help="solver.type values of the solvers section; the first is the reference")
     p.add_argument("--results", default=os.path.join(ROOT, "bench", "results", "perf.md"))
     a = p.parse_args()
     if not os.access(a.bin, os.X_OK):
@@ -353,6 +422,8 @@ def main():
         section_threads(a, per_frame)
     if "memory" in only:
         section_memory(a)
+    if "solvers" in only:
+        section_solvers(a)
     if a.compare:
         section_compare(a)
     os.makedirs(os.path.dirname(a.results), exist_ok=True)

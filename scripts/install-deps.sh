@@ -8,6 +8,11 @@
 #   catch2                 Catch2 v2 (catch2/catch.hpp), the test framework of tests/core
 #                          and tests/vtk.
 #   libsuitesparse-dev     UMFPACK, one of the pressure-solver back-ends.
+#   libhypre-dev           hypre's BoomerAMG (algebraic multigrid) with its GMRES and
+#                          BiCGSTAB: the solver.type gmres_amg / bicgstab_amg pressure
+#                          solvers, whose iterations do not grow with the particle count.
+#                          Debian builds it with OpenMPI (already here for HDF5); optional
+#                          at build time (cmake -DISPH2_WITH_HYPRE=OFF).
 #   libtomlplusplus-dev    case files (TOML); libcli11-dev: the `isph2` command line.
 #   libhdf5-openmpi-dev    HDF5 output. The MPI build, not libhdf5-dev: ParaView links
 #                          libhdf5_openmpi, and a plugin linking the serial HDF5 would load
@@ -54,6 +59,7 @@ set -eu
 PACKAGES="
   g++ cmake ninja-build
   libeigen3-dev catch2 libsuitesparse-dev libtomlplusplus-dev libcli11-dev
+  libhypre-dev
   libhdf5-openmpi-dev
   paraview-dev python3-paraview python3-dev libopenmpi-dev
   xvfb xauth libgl1-mesa-dri

@@ -41,6 +41,29 @@ target_link_libraries(isph2_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplu
 target_include_directories(isph2_core PRIVATE ${UMFPACK_INCLUDE_DIR})
 isph2_set_warnings(isph2_core)
 
+# hypre (Debian's libhypre-dev, built with OpenMPI; no CMake config or pkg-config file):
+# BoomerAMG for the PPE (solver.type gmres_amg / bicgstab_amg). Optional: without it the
+# Eigen and UMFPACK solvers remain and those types are rejected with a clear error.
+option(ISPH2_WITH_HYPRE "Build the hypre BoomerAMG pressure solvers (needs libhypre-dev)" ON)
+if(ISPH2_WITH_HYPRE)
+  find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+  find_library(HYPRE_LIBRARY HYPRE)
+  # MPI's C API through the C++ compiler (the project enables no C): no C++ bindings.
+  set(MPI_CXX_SKIP_MPICXX TRUE)
+  find_package(MPI COMPONENTS CXX)
+  if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY AND MPI_CXX_FOUND)
+    message(STATUS "isph2_core: hypre ${HYPRE_LIBRARY} (solver.type gmres_amg, bicgstab_amg)")
+    target_sources(isph2_core PRIVATE pressure/hypre_solver.cpp)
+    target_include_directories(isph2_core SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
+    target_link_libraries(isph2_core PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)
+    # PUBLIC: the tests and the CLI ask whether the AMG solvers exist.
+    target_compile_definitions(isph2_core PUBLIC ISPH2_HAVE_HYPRE=1)
+  else()
+    message(STATUS "isph2_core: hypre or MPI not found: no gmres_amg / bicgstab_amg "
+                   "(apt-get install libhypre-dev)")
+  endif()
+endif()
+
 # HDF5 (H5Part) and CSV output: its own library so the numerical core needs no HDF5.
 add_subdirectory(io)
 # The isph2 command line.

@@ -22,8 +22,9 @@
 //   [scheme.surface]  method, lambda_surface, lambda_interior, det_surface,
 //                     scan_radius_factor
 //   [scheme.shifting] enabled, coefficient, max_fraction
-//   [solver]      type = bicgstab_ilu0|bicgstab_ilut|bicgstab_diagonal|umfpack, tolerance,
-//                 max_iterations, ilut_drop_tolerance, ilut_fill_factor, warm_start,
+//   [solver]      type = bicgstab_ilu0|bicgstab_ilut|bicgstab_diagonal|umfpack|gmres_amg|
+//                 bicgstab_amg, tolerance, max_iterations, ilut_drop_tolerance,
+//                 ilut_fill_factor, amg_setup_interval, amg_strong_threshold, warm_start,
 //                 fail_on_no_convergence
 //   [wave_maker]  motion = goring|table, wave_height, depth, k_lambda, table, start
 //   [gauges]      elevation = [x, ...], velocity = [[x, y], ...]  (see wavemaker_loader.hpp)

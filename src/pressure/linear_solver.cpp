@@ -1,6 +1,9 @@
 #include "pressure/linear_solver.hpp"
 
 #include "pressure/ilu0.hpp"
+#ifdef ISPH2_HAVE_HYPRE
+#include "pressure/hypre_solver.hpp"
+#endif
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/UmfPackSupport>
@@ -10,11 +13,9 @@
 #include <sstream>
 
 namespace isph2 {
-namespace {
 
-/// The residual every back-end reports, measured the same way.
-SolveReport finalReport(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
-                        int iterations, double tolerance) {
+SolveReport measuredReport(const SparseMatrix& A, const Eigen::VectorXd& b,
+                           const Eigen::VectorXd& x, int iterations, double tolerance) {
   SolveReport r;
   r.iterations = iterations;
   const double bnorm = b.norm();
@@ -28,6 +29,8 @@ SolveReport finalReport(const SparseMatrix& A, const Eigen::VectorXd& b, const E
   }
   return r;
 }
+
+namespace {
 
 template <class Preconditioner>
 class EigenBicgstab final : public LinearSolver {
@@ -54,7 +57,7 @@ public:
     if (!settings_.warm_start || x.size() != b.size())
       x = Eigen::VectorXd::Zero(b.size());
     x = solver_.solveWithGuess(b, x);
-    return finalReport(*A_, b, x, static_cast<int>(solver_.iterations()), settings_.tolerance);
+    return measuredReport(*A_, b, x, static_cast<int>(solver_.iterations()), settings_.tolerance);
   }
   std::string name() const override { return name_; }
 
@@ -80,7 +83,7 @@ public:
       return r;
     }
     x = solver_.solve(b);
-    return finalReport(*A_, b, x, 1, settings_.tolerance);
+    return measuredReport(*A_, b, x, 1, settings_.tolerance);
   }
   std::string name() const override { return "umfpack"; }
 
@@ -105,6 +108,13 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& setti
     return std::make_unique<EigenBicgstab<Eigen::DiagonalPreconditioner<double>>>(
         settings, "bicgstab_diagonal");
   case LinearSolverKind::Umfpack: return std::make_unique<Umfpack>(settings);
+  case LinearSolverKind::GmresAmg:
+  case LinearSolverKind::BicgstabAmg:
+#ifdef ISPH2_HAVE_HYPRE
+    return makeHypreSolver(settings);
+#else
+    break; // validate() has thrown
+#endif
   }
   return nullptr;
 }

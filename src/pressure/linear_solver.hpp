@@ -31,7 +31,14 @@ public:
   virtual std::string name() const = 0;
 };
 
-/// Eigen BiCGSTAB with ILU(0), IncompleteLUT or a diagonal preconditioner, or UMFPACK.
+/// Eigen BiCGSTAB with ILU(0), IncompleteLUT or a diagonal preconditioner, UMFPACK, or
+/// hypre's GMRES / BiCGSTAB with BoomerAMG (only in a build with hypre: otherwise
+/// settings.validate() rejects those kinds).
 std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& settings);
+
+/// The report every back-end gives, its residual |b - A x| / |b| recomputed here so that
+/// all back-ends are measured the same way (not by each library's own criterion).
+SolveReport measuredReport(const SparseMatrix& A, const Eigen::VectorXd& b,
+                           const Eigen::VectorXd& x, int iterations, double tolerance);
 
 } // namespace isph2

@@ -22,11 +22,13 @@ constexpr EnumNames<PressureGradientForm, 2> gradient_forms{
 constexpr EnumNames<GradientKernel, 3> gradient_kernels{{{GradientKernel::Standard, "standard"},
                                                          {GradientKernel::Corrected, "corrected"},
                                                          {GradientKernel::Sph2, "sph2"}}};
-constexpr EnumNames<LinearSolverKind, 4> solvers{
+constexpr EnumNames<LinearSolverKind, 6> solvers{
     {{LinearSolverKind::BicgstabIlut, "bicgstab_ilut"},
      {LinearSolverKind::BicgstabDiagonal, "bicgstab_diagonal"},
      {LinearSolverKind::Umfpack, "umfpack"},
-     {LinearSolverKind::BicgstabIlu0, "bicgstab_ilu0"}}};
+     {LinearSolverKind::BicgstabIlu0, "bicgstab_ilu0"},
+     {LinearSolverKind::GmresAmg, "gmres_amg"},
+     {LinearSolverKind::BicgstabAmg, "bicgstab_amg"}}};
 constexpr EnumNames<ViscousLaplacian, 2> viscous_laplacians{
     {{ViscousLaplacian::Sph2, "sph2"}, {ViscousLaplacian::Morris, "morris"}}};
 
@@ -78,6 +80,16 @@ void LinearSolverSettings::validate() const {
     fail("solver.ilut_drop_tolerance", ilut_drop_tolerance, "must be in [0, 1)");
   if (ilut_fill_factor < 1)
     fail("solver.ilut_fill_factor", ilut_fill_factor, "must be at least 1");
+  if (amg_setup_interval < 1)
+    fail("solver.amg_setup_interval", amg_setup_interval, "must be at least 1");
+  if (!(amg_strong_threshold > 0.0 && amg_strong_threshold < 1.0))
+    fail("solver.amg_strong_threshold", amg_strong_threshold, "must be in (0, 1)");
+#ifndef ISPH2_HAVE_HYPRE
+  if (kind == LinearSolverKind::GmresAmg || kind == LinearSolverKind::BicgstabAmg)
+    throw std::invalid_argument("solver.type = \"" + name(kind) +
+                                "\": this isph2 was built without hypre (install libhypre-dev "
+                                "and configure with -DISPH2_WITH_HYPRE=ON)");
+#endif
 }
 
 void ShiftingSettings::validate() const {

@@ -20,7 +20,14 @@ enum class PressureGradientForm { Difference, Symmetric };
 /// Kernel gradient used by the difference-form pressure gradient (eq. 10).
 enum class GradientKernel { Standard, Corrected, Sph2 };
 /// New kinds go last: the ParaView filter (vtkISPH2Step) numbers them in this order.
-enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack, BicgstabIlu0 };
+enum class LinearSolverKind {
+  BicgstabIlut,
+  BicgstabDiagonal,
+  Umfpack,
+  BicgstabIlu0,
+  GmresAmg,   ///< hypre GMRES with BoomerAMG (builds with hypre only)
+  BicgstabAmg ///< hypre BiCGSTAB with BoomerAMG (builds with hypre only)
+};
 /// Laplacian of velocity in the viscous term.
 enum class ViscousLaplacian { Sph2, Morris };
 
@@ -74,6 +81,11 @@ struct LinearSolverSettings {
   int max_iterations = 2000;
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 10;
+  /// gmres_amg / bicgstab_amg: the AMG hierarchy is built anew every this many matrices
+  /// (1: every step) and kept in between as the preconditioner of the new matrices.
+  int amg_setup_interval = 1;
+  /// BoomerAMG's strength threshold (0.25 is hypre's choice for 2D problems).
+  double amg_strong_threshold = 0.25;
   bool warm_start = true;          ///< start from the previous step's pressure
   bool fail_on_no_convergence = true; ///< a numerical failure (exit 3) rather than a warning
   void validate() const;

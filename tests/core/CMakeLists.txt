@@ -9,6 +9,7 @@ add_executable(isph2_core_tests
   test_fallbacks.cpp
   test_solver.cpp
   test_solver_guards.cpp
+  test_amg_solver.cpp
   test_piston.cpp
   test_wave_gauges.cpp
   test_step_checks.cpp
