@@ -5,7 +5,7 @@ the 5 mm dam break to t = 3 s, and memory per particle.
 
     /usr/bin/python3 bench/perf.py [--bin build/bin/isph2] [--out out/perf]
         [--only profile,output,scaling,threads,memory,solvers] [--steps 200] [--square-steps 100]
-        [--solvers bicgstab_ilu0,gmres_amg,bicgstab_amg,gmres_amg:5]
+        [--solvers bicgstab_ilu0,bicgstab_ilu0@1e-10,bicgstab_amg:1,bicgstab_amg,gmres_amg]
         [--repeats 2] [--compare OLD_BIN [--compare-steps 100]]
         [--results bench/results/perf.md]
 
@@ -270,12 +270,20 @@ def last_observable(out, column):
 
 
 def solver_args(spec):
-    """'gmres_amg:5' -> solver.type gmres_amg with the AMG hierarchy rebuilt every 5 steps."""
+    """'gmres_amg:5' -> solver.type gmres_amg, AMG hierarchy rebuilt every 5 steps;
+    'bicgstab_ilu0@1e-10' -> tolerance 1e-10 (to show how much the run depends on it)."""
+    spec, _, tol = spec.partition("@")
     kind, _, k = spec.partition(":")
     args = ["--set", f'solver.type="{kind}"']
     if k:
         args += ["--set", f"solver.amg_setup_interval={int(k)}"]
+    if tol:
+        args += ["--set", f"solver.tolerance={float(tol)}"]
     return args
+
+
+def relative(a, b):
+    return abs(a - b) / max(abs(b), 1e-300)
 
 
 def section_solvers(a):
@@ -283,10 +291,12 @@ def section_solvers(a):
     specs = a.solvers.split(",")
     say(f"## PPE solvers against particle count (I-SPH(2), OMP_NUM_THREADS=1; {load()})")
     say()
-    say("Per case and dx the solvers run one after the other (same load); a `:k` suffix "
-        "rebuilds the AMG hierarchy every k steps. us/(particle step) divides the mean step "
-        "by all particles (walls and dummies included). Results: relative difference of the "
-        f"last kinetic energy and observable against {specs[0]}.")
+    say("Per case and dx the solvers run one after the other (same load); `:k` rebuilds the "
+        "AMG hierarchy every k steps, `@tol` sets solver.tolerance (default 1e-8). "
+        "us/(particle step) divides the mean step by all particles (walls and dummies "
+        f"included). Results against {specs[0]}: relative difference of the kinetic energy "
+        "after 50 steps and at the end, and of the last observable (dam break: front_x, "
+        "rotating square: p_centre).")
     say()
     cases = [("dam break mm2", DAM_MM2, 5e-4, a.steps, "front_x"),
              ("rotating square", SQUARE, 1e-4, a.square_steps, "p_centre")]
@@ -294,27 +304,29 @@ def section_solvers(a):
         say(f"### {label}, {steps} steps ({load()})")
         say()
         say("| dx | particles | solver | ms/step | us/(particle step) | PPE iterations | "
-            f"solve ms | solve share | dKE/KE | d{observable} |")
-        say("|---|---|---|---|---|---|---|---|---|---|")
+            f"solve ms | solve share | dKE step 50 | dKE end | d{observable} end |")
+        say("|---|---|---|---|---|---|---|---|---|---|---|")
         per = {spec: [] for spec in specs}
         for dx in (0.02, 0.01, 0.005):
             ref = None
             for spec in specs:
-                out = os.path.join(a.out, f"solvers_{label[:3]}_{dx}_{spec.replace(':', '_')}")
+                tag = spec.replace(":", "_").replace("@", "_")
+                out = os.path.join(a.out, f"solvers_{label[:3]}_{dx}_{tag}")
                 r = run(a.bin, case, out, ["--scheme", "isph2", "--set", f"resolution.dx={dx}",
                                            "--set", "output.interval=1000", "--set",
                                            "output.checkpoint_interval=0",
                                            *solver_args(spec), *steps_args(dt, steps)])
-                r["ke"] = float(r["rows"][-1]["kinetic_energy"])
-                r["obs"] = last_observable(out, observable)
+                ke = [float(row["kinetic_energy"]) for row in r["rows"]]
+                r["ke"], r["obs"] = ke, last_observable(out, observable)
                 ref = ref or r
                 per[spec].append(r)
-                dke = abs(r["ke"] - ref["ke"]) / max(abs(ref["ke"]), 1e-300)
-                dobs = abs(r["obs"] - ref["obs"]) / max(abs(ref["obs"]), 1e-300)
+                early = min(50, len(ke)) - 1
                 say(f"| {dx} | {r['particles']} | {spec} | {r['ms']:.2f} | "
                     f"{1e3 * r['ms'] / r['particles']:.2f} | {r['iterations']:.1f} | "
-                    f"{r['s_solve']:.2f} | {100 * r['s_solve'] / r['ms']:.0f}% | {dke:.1e} | "
-                    f"{dobs:.1e} |")
+                    f"{r['s_solve']:.2f} | {100 * r['s_solve'] / r['ms']:.0f}% | "
+                    f"{relative(ke[early], ref['ke'][early]):.1e} | "
+                    f"{relative(ke[-1], ref['ke'][-1]):.1e} | "
+                    f"{relative(r['obs'], ref['obs']):.1e} |")
         say()
         for spec in specs:
             rs = per[spec]
@@ -398,7 +410,8 @@ def main():
     p.add_argument("--compare", help="an older isph2 binary: adds the lever section")
     p.add_argument("--compare-steps", type=int, default=100,
                    help="dam-break steps of the lever runs (rotating square: a fifth)")
-    p.add_argument("--solvers", default="bicgstab_ilu0,gmres_amg,bicgstab_amg,gmres_amg:5",
+    p.add_argument("--solvers", default="bicgstab_ilu0,bicgstab_ilu0@1e-10,bicgstab_amg:1,"
+                   "bicgstab_amg,gmres_amg",
                    help="solver.type values of the solvers section; the first is the reference")
     p.add_argument("--results", default=os.path.join(ROOT, "bench", "results", "perf.md"))
     a = p.parse_args()

@@ -82,8 +82,11 @@ struct LinearSolverSettings {
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 10;
   /// gmres_amg / bicgstab_amg: the AMG hierarchy is built anew every this many matrices
-  /// (1: every step) and kept in between as the preconditioner of the new matrices.
-  int amg_setup_interval = 1;
+  /// (1: every step; always when the number of unknowns changes) and kept in between as
+  /// the preconditioner of the new matrices, each still solved to `tolerance`. 10: on the
+  /// 5 mm rotating square the solve then costs 0.44x of a set-up every step at the same
+  /// iteration count, on the 5 mm dam break 0.66x (docs/amg_solver.md).
+  int amg_setup_interval = 10;
   /// BoomerAMG's strength threshold (0.25 is hypre's choice for 2D problems).
   double amg_strong_threshold = 0.25;
   bool warm_start = true;          ///< start from the previous step's pressure
