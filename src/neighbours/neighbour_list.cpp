@@ -9,6 +9,7 @@
 
 #ifdef _OPENMP
 #include <omp.h>
+#include <parallel/algorithm>
 #endif
 
 namespace isph2 {
@@ -64,16 +65,24 @@ CellIndex buildCellIndex(std::span<const Vec2> points, double radius) {
                                 "extent of the point set");
   index.rows = static_cast<std::int64_t>((hi.y() - lo.y()) / cell) + 3;
 
-  const std::size_t n = points.size();
-  std::vector<std::int64_t> keys(n);
-  for (std::size_t i = 0; i < n; ++i)
+  const auto n = static_cast<std::ptrdiff_t>(points.size());
+  std::vector<std::int64_t> keys(points.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
     keys[i] = index.key(index.cellX(points[i]), index.cellY(points[i]));
-  index.sorted_points.resize(n);
+  index.sorted_points.resize(points.size());
   std::iota(index.sorted_points.begin(), index.sorted_points.end(), 0u);
-  std::stable_sort(index.sorted_points.begin(), index.sorted_points.end(),
-                   [&keys](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
-  index.sorted_keys.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
+  // The sort was the search's serial part. libstdc++'s parallel-mode stable sort (OpenMP):
+  // a stable sort by key has one result, so it is the same on any number of threads.
+  const auto by_key = [&keys](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; };
+#ifdef _OPENMP
+  __gnu_parallel::stable_sort(index.sorted_points.begin(), index.sorted_points.end(), by_key);
+#else
+  std::stable_sort(index.sorted_points.begin(), index.sorted_points.end(), by_key);
+#endif
+  index.sorted_keys.resize(points.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k)
     index.sorted_keys[k] = keys[index.sorted_points[k]];
   return index;
 }
