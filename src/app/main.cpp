@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <iostream>
+
+#include <unistd.h>
 
 using namespace isph2;
 using namespace isph2::app;
@@ -33,9 +36,22 @@ void addCaseOptions(CLI::App& cmd, CaseArguments& args, std::optional<std::strin
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+/// GCC's OpenMP busy-waits at the end of each parallel region by default, which on a shared
+/// machine made two threads slower than one (README, "Where the time goes"). libgomp reads
+/// OMP_WAIT_POLICY once, when it is loaded, before main(): setting it here takes effect only
+/// in a new image of the program, so the CLI runs itself again with it. A user's own
+/// setting is kept; if the exec fails the run goes on with the default policy.
+void preferPassiveOpenMpWaiting(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY"))
+    return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  execv("/proc/self/exe", argv);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+  preferPassiveOpenMpWaiting(argv);
   CLI::App app{"isph2: I-SPH(2) free-surface SPH (incompressible SPH with 2nd-order "
                "operators), 2D"};
   app.set_version_flag("--version", "isph2 " ISPH2_VERSION);
