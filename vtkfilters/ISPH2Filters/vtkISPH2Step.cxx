@@ -66,7 +66,7 @@ const std::vector<std::string>& PartNames(int part)
     Names<isph2::PressureGradientForm>(2, isph2::name),
     Names<isph2::GradientKernel>(3, isph2::name), Names<isph2::ViscousLaplacian>(2, isph2::name),
     Names<isph2::SurfaceMethod>(4, isph2::surfaceMethodName),
-    Names<isph2::LinearSolverKind>(4, isph2::name), { "off", "on" }
+    Names<isph2::LinearSolverKind>(6, isph2::name), { "off", "on" }
   };
   return names[part];
 }

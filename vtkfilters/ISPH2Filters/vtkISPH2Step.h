@@ -133,10 +133,11 @@ public:
   ///@}
 
   ///@{
-  /// PPE solver: -1 case, 0 bicgstab_ilut, 1 bicgstab_diagonal, 2 umfpack, 3 bicgstab_ilu0
+  /// PPE solver: -1 case, 0 bicgstab_ilut, 1 bicgstab_diagonal, 2 umfpack, 3 bicgstab_ilu0,
+  /// 4 gmres_amg, 5 bicgstab_amg (4, 5: builds with hypre only)
   /// (solver.type).
   /// Default -1.
-  vtkSetClampMacro(LinearSolver, int, FROM_CASE, 3);
+  vtkSetClampMacro(LinearSolver, int, FROM_CASE, 5);
   vtkGetMacro(LinearSolver, int);
   const char* GetLinearSolverAsString();
   ///@}

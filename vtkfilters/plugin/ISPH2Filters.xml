@@ -189,6 +189,8 @@
           <Entry value="1" text="bicgstab_diagonal"/>
           <Entry value="2" text="umfpack"/>
           <Entry value="3" text="bicgstab_ilu0"/>
+          <Entry value="4" text="gmres_amg"/>
+          <Entry value="5" text="bicgstab_amg"/>
         </EnumerationDomain>
         <Documentation>PPE solver (solver.type); case keeps the case's choice.</Documentation>
       </IntVectorProperty>
