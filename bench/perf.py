@@ -6,6 +6,7 @@ the 5 mm dam break to t = 3 s, and memory per particle.
     /usr/bin/python3 bench/perf.py [--bin build/bin/isph2] [--out out/perf]
         [--only profile,output,scaling,threads,memory,solvers] [--steps 200] [--square-steps 100]
         [--solvers bicgstab_ilu0,bicgstab_ilu0@1e-10,bicgstab_amg:1,bicgstab_amg,gmres_amg]
+        [--solver-dx 0.02,0.01,0.005]
         [--repeats 2] [--compare OLD_BIN [--compare-steps 100]]
         [--results bench/results/perf.md]
 
@@ -307,7 +308,7 @@ def section_solvers(a):
             f"solve ms | solve share | dKE step 50 | dKE end | d{observable} end |")
         say("|---|---|---|---|---|---|---|---|---|---|---|")
         per = {spec: [] for spec in specs}
-        for dx in (0.02, 0.01, 0.005):
+        for dx in (float(x) for x in a.solver_dx.split(",")):
             ref = None
             for spec in specs:
                 tag = spec.replace(":", "_").replace("@", "_")
@@ -413,6 +414,8 @@ def main():
     p.add_argument("--solvers", default="bicgstab_ilu0,bicgstab_ilu0@1e-10,bicgstab_amg:1,"
                    "bicgstab_amg,gmres_amg",
                    help="solver.type values of the solvers section; the first is the reference")
+    p.add_argument("--solver-dx", default="0.02,0.01,0.005",
+                   help="resolution.dx values of the solvers section")
     p.add_argument("--results", default=os.path.join(ROOT, "bench", "results", "perf.md"))
     a = p.parse_args()
     if not os.access(a.bin, os.X_OK):
