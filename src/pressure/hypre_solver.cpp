@@ -10,8 +10,27 @@
 #include <stdexcept>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace isph2 {
 namespace {
+
+/// OpenMPI does not free what MPI_Init allocates (its components, hwloc's topology) and
+/// unloads the components at MPI_Finalize, so LeakSanitizer reports their blocks with
+/// stacks it cannot name and a suppression file cannot match. In sanitizer builds the
+/// allocations of these two calls are not counted as leaks; everything else still is.
+struct NotLeakChecked {
+#if defined(__SANITIZE_ADDRESS__)
+  NotLeakChecked() {
+    __lsan_disable();
+  }
+  ~NotLeakChecked() {
+    __lsan_enable();
+  }
+#endif
+};
 
 bool owns_mpi = false; // true when we called MPI_Init (and so must call MPI_Finalize)
 
@@ -19,8 +38,10 @@ void finaliseHypre() {
   HYPRE_Finalize();
   int finalised = 0;
   MPI_Finalized(&finalised);
-  if (owns_mpi && !finalised)
+  if (owns_mpi && !finalised) {
+    [[maybe_unused]] const NotLeakChecked scope;
     MPI_Finalize();
+  }
 }
 
 /// A serial run must not need mpirun: MPI's singleton start does without it. A program
@@ -31,6 +52,7 @@ void ensureHypre() {
     MPI_Initialized(&initialised);
     if (!initialised) {
       int provided = 0; // only the thread that built the solver calls MPI (and hypre)
+      [[maybe_unused]] const NotLeakChecked scope;
       MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
       owns_mpi = true;
     }
