@@ -1,10 +1,12 @@
 // hypre's BoomerAMG solvers (solver.type gmres_amg, bicgstab_amg) on the SPH(2) pressure
 // matrix of a disordered particle square, against BiCGSTAB + ILU(0); and their settings.
 #include "cases/case_loader.hpp"
+#include "cases/scene_builder.hpp"
 #include "kernels/kernels.hpp"
 #include "operators/geometry.hpp"
 #include "operators/sph2_operators.hpp"
 #include "pressure/linear_solver.hpp"
+#include "solver/simulation.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -142,6 +144,40 @@ TEST_CASE("an AMG solver held to an impossible budget reports the failure", "[so
   const SolveReport r = solver->solve(Eigen::VectorXd::Ones(A.rows()), x);
   CHECK_FALSE(r.converged);
   CHECK(r.message.find("after 1 iterations") != std::string::npos);
+}
+
+TEST_CASE("a simulation with bicgstab_amg keeps the pressures of bicgstab_ilu0", "[solver][amg]") {
+  // A rotating square of 400 particles, 15 steps: the hierarchy is kept over steps 2-10
+  // (amg_setup_interval 10) and rebuilt at step 11; each solve to 1e-10.
+  CaseDefinition d;
+  d.name = "rotating square test";
+  d.dx = 0.05;
+  d.fluid.push_back({Vec2(-0.5, -0.5), Vec2(1.0, 1.0)});
+  d.domain_lo = Vec2(-2, -2);
+  d.domain_hi = Vec2(2, 2);
+  d.initial.velocity = InitialVelocity::RigidRotation;
+  d.initial.omega = 1.0;
+  d.time.dt = 1e-3;
+  d.scheme.solver.tolerance = 1e-10;
+  CaseDefinition amg = d;
+  amg.scheme.solver.kind = LinearSolverKind::BicgstabAmg;
+  Simulation a(d, buildParticles(d)), b(amg, buildParticles(amg));
+  for (int step = 0; step < 15; ++step) {
+    a.step();
+    b.step();
+    INFO("step " << step + 1 << ": " << b.diagnostics().ppe_iterations << " AMG iterations, "
+                 << a.diagnostics().ppe_iterations << " ILU(0)");
+    REQUIRE(b.diagnostics().ppe_converged);
+  }
+  const auto& p = a.state().pressure;
+  const auto& q = b.state().pressure;
+  REQUIRE(p.size() == q.size());
+  double diff = 0.0, norm = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    diff += (p[i] - q[i]) * (p[i] - q[i]);
+    norm += p[i] * p[i];
+  }
+  CHECK(std::sqrt(diff) <= 1e-9 * std::sqrt(norm)); // measured 1.6e-12
 }
 
 #else
