@@ -3,6 +3,7 @@ find_package(tomlplusplus REQUIRED)
 # SuiteSparse UMFPACK (Debian's libsuitesparse-dev ships no CMake config).
 find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 add_library(isph2_core STATIC
   particles/particle_set.cpp
@@ -13,6 +14,7 @@ add_library(isph2_core STATIC
   operators/basic_operators.cpp
   operators/sph2_operators.cpp
   operators/point_cloud.cpp
+  operators/compatible_kernel.cpp
   surface/free_surface.cpp
   solver/scheme_settings.cpp
   solver/initial_fields.cpp
@@ -21,9 +23,12 @@ add_library(isph2_core STATIC
   solver/wave_gauges.cpp
   solver/solitary_wave.cpp
   solver/simulation.cpp
+  solver/projection_parts.cpp
+  solver/projection_probe.cpp
   cases/scene_builder.cpp
   pressure/linear_solver.cpp
   pressure/ppe.cpp
+  pressure/composite_ppe.cpp
   physics/momentum.cpp
   physics/shifting.cpp
   physics/wall_guard.cpp
@@ -37,7 +42,7 @@ add_library(isph2_core STATIC
 add_library(ISPH2::core ALIAS isph2_core)
 target_include_directories(isph2_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isph2_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
-                                  PRIVATE ${UMFPACK_LIBRARY})
+                                  PRIVATE ${UMFPACK_LIBRARY} ${CHOLMOD_LIBRARY})
 target_include_directories(isph2_core PRIVATE ${UMFPACK_INCLUDE_DIR})
 isph2_set_warnings(isph2_core)
 
