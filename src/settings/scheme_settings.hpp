@@ -27,7 +27,15 @@ enum class PressureGradientForm { Difference, Symmetric };
 /// divergence both consistent).
 enum class GradientKernel { Standard, Corrected, Sph2, Compatible };
 /// New kinds go last: the ParaView filter (vtkISPH2Step) numbers them in this order.
-enum class LinearSolverKind { BicgstabIlut, BicgstabDiagonal, Umfpack, BicgstabIlu0, Cholmod };
+enum class LinearSolverKind {
+  BicgstabIlut,
+  BicgstabDiagonal,
+  Umfpack,
+  BicgstabIlu0,
+  Cholmod,
+  GmresAmg,   ///< hypre GMRES with BoomerAMG (builds with hypre only)
+  BicgstabAmg ///< hypre BiCGSTAB with BoomerAMG (builds with hypre only)
+};
 /// Laplacian of velocity in the viscous term.
 enum class ViscousLaplacian { Sph2, Morris };
 
@@ -87,6 +95,14 @@ struct LinearSolverSettings {
   int max_iterations = 2000;
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 10;
+  /// gmres_amg / bicgstab_amg: the AMG hierarchy is built anew every this many matrices
+  /// (1: every step; always when the number of unknowns changes) and kept in between as
+  /// the preconditioner of the new matrices, each still solved to `tolerance`. 10: on the
+  /// 5 mm rotating square the solve then costs 0.44x of a set-up every step at the same
+  /// iteration count, on the 5 mm dam break 0.66x (docs/amg_solver.md).
+  int amg_setup_interval = 10;
+  /// BoomerAMG's strength threshold (0.25 is hypre's choice for 2D problems).
+  double amg_strong_threshold = 0.25;
   bool warm_start = true;          ///< start from the previous step's pressure
   bool fail_on_no_convergence = true; ///< a numerical failure (exit 3) rather than a warning
   void validate() const;
