@@ -7,7 +7,10 @@
 # Why the less obvious packages are here:
 #   catch2                 Catch2 v2 (catch2/catch.hpp), the test framework of tests/core
 #                          and tests/vtk.
-#   libsuitesparse-dev     UMFPACK, one of the pressure-solver back-ends.
+#   libsuitesparse-dev     UMFPACK and CHOLMOD: pressure-solver back-ends, and CHOLMOD factorises
+#                          the compatible kernel's constraints (src/operators/compatible_kernel).
+#   libspectra-dev         Spectra (header-only Arnoldi on top of Eigen): the leading
+#                          eigenvalues of the projection's velocity map in `isph2 analyse`.
 #   libhypre-dev           hypre's BoomerAMG (algebraic multigrid) with its GMRES and
 #                          BiCGSTAB: the solver.type gmres_amg / bicgstab_amg pressure
 #                          solvers, whose iterations do not grow with the particle count.
@@ -58,7 +61,7 @@ set -eu
 
 PACKAGES="
   g++ cmake ninja-build
-  libeigen3-dev catch2 libsuitesparse-dev libtomlplusplus-dev libcli11-dev
+  libeigen3-dev libspectra-dev catch2 libsuitesparse-dev libtomlplusplus-dev libcli11-dev
   libhypre-dev
   libhdf5-openmpi-dev
   paraview-dev python3-paraview python3-dev libopenmpi-dev

@@ -4,6 +4,12 @@ find_package(tomlplusplus REQUIRED)
 find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# Spectra (Debian's libspectra-dev, header-only): Arnoldi for `isph2 analyse`.
+find_path(SPECTRA_INCLUDE_DIR Spectra/GenEigsSolver.h)
+if(NOT SPECTRA_INCLUDE_DIR)
+  message(FATAL_ERROR "Spectra not found (Spectra/GenEigsSolver.h): apt-get install libspectra-dev "
+                      "(scripts/install-deps.sh installs it)")
+endif()
 
 add_library(isph2_core STATIC
   particles/particle_set.cpp
@@ -43,7 +49,7 @@ add_library(ISPH2::core ALIAS isph2_core)
 target_include_directories(isph2_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isph2_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
                                   PRIVATE ${UMFPACK_LIBRARY} ${CHOLMOD_LIBRARY})
-target_include_directories(isph2_core PRIVATE ${UMFPACK_INCLUDE_DIR})
+target_include_directories(isph2_core PRIVATE ${UMFPACK_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
 isph2_set_warnings(isph2_core)
 
 # hypre (Debian's libhypre-dev, built with OpenMPI; no CMake config or pkg-config file):

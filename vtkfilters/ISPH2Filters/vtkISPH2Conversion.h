@@ -4,7 +4,7 @@
 #ifndef vtkISPH2Conversion_h
 #define vtkISPH2Conversion_h
 
-#include "operators/point_cloud.hpp"
+#include "pointcloud/point_cloud.hpp"
 
 #include "vtkType.h"
 
