@@ -32,14 +32,14 @@ void printMode(const ProjectionProbe& probe, std::size_t k, std::complex<double>
               "det L %.3f%s\n",
               k + 1, lambda.real(), lambda.imag(), std::abs(lambda), 100 * loc.surface,
               100 * loc.det_band, 100 * loc.near_wall, 100 * loc.interior, loc.peak,
-              s.position[loc.peak].x(), s.position[loc.peak].y(), probe.frozen().geometry.det_L[loc.peak],
+              s.position[loc.peak].x(), s.position[loc.peak].y(),
+              probe.frozen().geometry.det_L[loc.peak],
               s.free_surface[loc.peak] ? " (surface)" : "");
 }
 
 /// Twin runs from the same state, one with fluid velocities perturbed by `size` (random
 /// directions): the growth of their difference per step.
-void perturbationGrowth(const CaseDefinition& def, const Simulation& base, int steps,
-                        double size) {
+void perturbationGrowth(const CaseDefinition& def, const Simulation& base, int steps, double size) {
   Simulation a(def, base.state(), base.referenceDensity());
   ParticleSet perturbed = base.state();
   std::mt19937 rng(7);
@@ -79,9 +79,9 @@ int analyseCommand(const CaseArguments& args, const AnalyseOptions& options) {
   const LoadedCase c = loadCaseFile(args.case_path, args.overrides);
   const CaseDefinition& def = c.definition;
   Simulation sim = simulationAt(def, options.at);
-  std::printf("case %s (%s), t = %g s (step %lld), dt = %g s, %zu particles\n",
-              def.name.c_str(), def.scheme.preset.c_str(), sim.state().time,
-              static_cast<long long>(sim.state().step), def.time.dt, sim.state().size());
+  std::printf("case %s (%s), t = %g s (step %lld), dt = %g s, %zu particles\n", def.name.c_str(),
+              def.scheme.preset.c_str(), sim.state().time, static_cast<long long>(sim.state().step),
+              def.time.dt, sim.state().size());
   const ProjectionProbe probe(sim.freezeProjection());
   std::size_t surface = 0;
   for (std::uint32_t i : probe.fluidParticles())

@@ -22,8 +22,8 @@ struct Layout {
   std::int64_t rows = 0, pairs = 0;
 };
 
-Layout layout(const Geometry& g, std::span<const Kind> kind,
-              std::span<const std::uint8_t> surface, double reach) {
+Layout layout(const Geometry& g, std::span<const Kind> kind, std::span<const std::uint8_t> surface,
+              double reach) {
   Layout l;
   const auto& nl = g.neighbours;
   l.row.assign(kind.size(), -1);

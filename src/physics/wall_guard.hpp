@@ -21,8 +21,7 @@ namespace isph2 {
 /// projection probe applies the same removals to a perturbation).
 std::size_t removeWallApproach(const Geometry& g, std::span<const Kind> kind,
                                std::span<const Vec2> wall_normal, double dx,
-                               std::span<Vec2> vectors,
-                               std::span<const Vec2> wall_velocity = {},
+                               std::span<Vec2> vectors, std::span<const Vec2> wall_velocity = {},
                                std::vector<std::pair<std::uint32_t, Vec2>>* removed = nullptr);
 
 } // namespace isph2

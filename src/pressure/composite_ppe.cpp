@@ -103,7 +103,7 @@ void assembleCompositePpe(const Geometry& g, std::span<const Vec2> K, const PpeS
       v[static_cast<Eigen::Index>(2 * a + d)] = velocity[c.fluid[a]][d];
     }
   const Eigen::Map<const Eigen::VectorXd> cw(pair_weight.data(),
-                                              static_cast<Eigen::Index>(pair_weight.size()));
+                                             static_cast<Eigen::Index>(pair_weight.size()));
   const ColSparse GWG = ColSparse(GT.transpose()) * w.asDiagonal() * GT;
   const ColSparse BCB = ColSparse(BT.transpose()) * cw.asDiagonal() * BT;
   const double scale = GWG.diagonal().mean() / std::max(1e-300, BCB.diagonal().mean());

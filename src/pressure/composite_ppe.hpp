@@ -20,11 +20,11 @@
 namespace isph2 {
 
 struct CompositePpe {
-  SparseMatrix A;   ///< G_T^T W G_T + eps B^T C B, symmetric positive definite
+  SparseMatrix A; ///< G_T^T W G_T + eps B^T C B, symmetric positive definite
   Eigen::VectorXd b;
-  SparseMatrix T;   ///< all pressures from the unknowns (rows: particles)
-  Eigen::VectorXd e0; ///< the pressures at x = 0
-  SparseMatrix GT;  ///< G T (rows: 2 per fluid particle, x then y)
+  SparseMatrix T;                       ///< all pressures from the unknowns (rows: particles)
+  Eigen::VectorXd e0;                   ///< the pressures at x = 0
+  SparseMatrix GT;                      ///< G T (rows: 2 per fluid particle, x then y)
   std::vector<std::int64_t> unknown_of; ///< per particle: its unknown, or -1
   std::vector<std::uint32_t> fluid;     ///< the fluid particles, in G_T's row order
 };

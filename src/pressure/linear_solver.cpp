@@ -5,8 +5,8 @@
 #include "pressure/hypre_solver.hpp"
 #endif
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/UmfPackSupport>
 
 #include <cmath>
@@ -24,8 +24,8 @@ SolveReport measuredReport(const SparseMatrix& A, const Eigen::VectorXd& b,
   r.converged = std::isfinite(r.residual) && r.residual <= tolerance;
   if (!r.converged) {
     std::ostringstream m;
-    m << "relative residual " << std::scientific << std::setprecision(3) << r.residual
-      << " after " << iterations << " iterations (tolerance " << tolerance << ")";
+    m << "relative residual " << std::scientific << std::setprecision(3) << r.residual << " after "
+      << iterations << " iterations (tolerance " << tolerance << ")";
     r.message = m.str();
   }
   return r;
@@ -69,38 +69,15 @@ private:
   Eigen::BiCGSTAB<SparseMatrix, Preconditioner> solver_;
 };
 
-class Umfpack final : public LinearSolver {
-public:
-  explicit Umfpack(const LinearSolverSettings& s) : settings_(s) {}
-  void compute(const SparseMatrix& A) override {
-    A_ = &A;
-    column_major_ = A; // UMFPACK takes compressed columns
-    solver_.compute(column_major_);
-  }
-  SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
-    if (solver_.info() != Eigen::Success) {
-      SolveReport r;
-      r.message = "UMFPACK factorisation failed (singular matrix?)";
-      return r;
-    }
-    x = solver_.solve(b);
-    return measuredReport(*A_, b, x, 1, settings_.tolerance);
-  }
-  std::string name() const override { return "umfpack"; }
+using ColumnMajorMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
-private:
-  LinearSolverSettings settings_;
-  const SparseMatrix* A_ = nullptr;
-  Eigen::SparseMatrix<double, Eigen::ColMajor, int> column_major_;
-  Eigen::UmfPackLU<Eigen::SparseMatrix<double, Eigen::ColMajor, int>> solver_;
-};
-
-/// CHOLMOD's supernodal Cholesky for a symmetric positive-definite matrix (the composite
-/// PPE, pressure/composite_ppe.hpp); the symbolic analysis is redone every compute() since
-/// the neighbours change.
-class Cholmod final : public LinearSolver {
+/// A direct factorisation (Eigen's wrappers of UMFPACK, CHOLMOD), which take compressed
+/// columns: compute() factorises, solve() back-substitutes; one "iteration".
+template <class Factorisation>
+class EigenDirect final : public LinearSolver {
 public:
-  explicit Cholmod(const LinearSolverSettings& s) : settings_(s) {}
+  EigenDirect(const LinearSolverSettings& s, std::string name, std::string failure)
+      : settings_(s), name_(std::move(name)), failure_(std::move(failure)) {}
   void compute(const SparseMatrix& A) override {
     A_ = &A;
     column_major_ = A;
@@ -109,20 +86,20 @@ public:
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     if (solver_.info() != Eigen::Success) {
       SolveReport r;
-      r.message = "CHOLMOD factorisation failed (matrix not symmetric positive definite? "
-                  "cholmod is for scheme.ppe_laplacian = \"composite\")";
+      r.message = failure_;
       return r;
     }
     x = solver_.solve(b);
     return measuredReport(*A_, b, x, 1, settings_.tolerance);
   }
-  std::string name() const override { return "cholmod"; }
+  std::string name() const override { return name_; }
 
 private:
   LinearSolverSettings settings_;
+  std::string name_, failure_;
   const SparseMatrix* A_ = nullptr;
-  Eigen::SparseMatrix<double, Eigen::ColMajor, int> column_major_;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double, Eigen::ColMajor, int>> solver_;
+  ColumnMajorMatrix column_major_;
+  Factorisation solver_;
 };
 
 } // namespace
@@ -132,14 +109,22 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverSettings& setti
   switch (settings.kind) {
   case LinearSolverKind::BicgstabIlut:
     return std::make_unique<EigenBicgstab<Eigen::IncompleteLUT<double, int>>>(settings,
-                                                                               "bicgstab_ilut");
+                                                                              "bicgstab_ilut");
   case LinearSolverKind::BicgstabIlu0:
     return std::make_unique<EigenBicgstab<Ilu0Preconditioner>>(settings, "bicgstab_ilu0");
   case LinearSolverKind::BicgstabDiagonal:
     return std::make_unique<EigenBicgstab<Eigen::DiagonalPreconditioner<double>>>(
         settings, "bicgstab_diagonal");
-  case LinearSolverKind::Umfpack: return std::make_unique<Umfpack>(settings);
-  case LinearSolverKind::Cholmod: return std::make_unique<Cholmod>(settings);
+  case LinearSolverKind::Umfpack:
+    return std::make_unique<EigenDirect<Eigen::UmfPackLU<ColumnMajorMatrix>>>(
+        settings, "umfpack", "UMFPACK factorisation failed (singular matrix?)");
+  case LinearSolverKind::Cholmod:
+    // The composite PPE (pressure/composite_ppe.hpp) is symmetric positive definite; the
+    // symbolic analysis is redone every compute() since the neighbours change.
+    return std::make_unique<EigenDirect<Eigen::CholmodSupernodalLLT<ColumnMajorMatrix>>>(
+        settings, "cholmod",
+        "CHOLMOD factorisation failed (matrix not symmetric positive definite? cholmod is "
+        "for scheme.ppe_laplacian = \"composite\")");
   case LinearSolverKind::GmresAmg:
   case LinearSolverKind::BicgstabAmg:
 #ifdef ISPH2_HAVE_HYPRE

@@ -7,15 +7,15 @@
 #include <cmath>
 
 namespace isph2 {
-namespace {
 
-/// The kernel gradient K_ij of the step's pressure gradient G_i p = sum_j V_j (p_j - p_i) K_ij.
 std::span<const Vec2> gradientKernel(const Geometry& g, GradientKernel kernel,
                                      std::span<const Vec2> compatible) {
   if (kernel == GradientKernel::Compatible)
     return compatible;
   return kernel == GradientKernel::Standard ? g.grad_w : g.grad_w_corrected;
 }
+
+namespace {
 
 /// The exact adjoint of G in the volume-weighted inner products, on the pressure unknowns:
 /// sum_f V_f p_f (D v)_f = -sum_i V_i v_i . (G p)_i for every p that vanishes on the
@@ -112,14 +112,22 @@ std::vector<double> velocityDivergence(const Geometry& g, const SchemeSettings& 
                                        std::span<const Vec2> v, const DivergenceInputs& in) {
   std::span<const Vec2> K = gradientKernel(g, scheme.gradient_kernel, in.compatible_kernel);
   switch (scheme.ppe.divergence) {
-  case DivergenceForm::Standard: return divergenceStandard(g, v);
-  case DivergenceForm::Corrected: return divergenceCorrected(g, v);
-  case DivergenceForm::NearSurface: break;
-  case DivergenceForm::Adjoint: return adjointDivergence(g, K, v, in.kind, in.mirror);
-  case DivergenceForm::AdjointDifference: return adjointDifferenceDivergence(g, K, v, false);
-  case DivergenceForm::AdjointConsistent: return adjointDifferenceDivergence(g, K, v, true);
-  case DivergenceForm::AdjointInterior: return adjointInteriorDivergence(g, K, v, in);
-  case DivergenceForm::Compatible: return divergenceWithKernel(g, v, K);
+  case DivergenceForm::Standard:
+    return divergenceStandard(g, v);
+  case DivergenceForm::Corrected:
+    return divergenceCorrected(g, v);
+  case DivergenceForm::NearSurface:
+    break;
+  case DivergenceForm::Adjoint:
+    return adjointDivergence(g, K, v, in.kind, in.mirror);
+  case DivergenceForm::AdjointDifference:
+    return adjointDifferenceDivergence(g, K, v, false);
+  case DivergenceForm::AdjointConsistent:
+    return adjointDifferenceDivergence(g, K, v, true);
+  case DivergenceForm::AdjointInterior:
+    return adjointInteriorDivergence(g, K, v, in);
+  case DivergenceForm::Compatible:
+    return divergenceWithKernel(g, v, K);
   }
   return divergenceNearSurface(g, v, in.near_surface_det);
 }

@@ -22,9 +22,15 @@ namespace isph2 {
 ///  - adjoint_consistent: that, renormalised per particle to be exact for linear fields;
 ///  - adjoint_interior: the adjoint, but the near-surface form on rows with a free-surface
 ///    particle in their support (where the adjoint's truncated columns make it inconsistent).
+/// The per-pair kernel K_ij of the difference-form pressure gradient
+/// G_i p = sum_j V_j (p_j - p_i) K_ij (standard, corrected, or the compatible kernel given).
+/// The SPH(2) gradient has no such kernel: it gives the corrected one.
+std::span<const Vec2> gradientKernel(const Geometry& g, GradientKernel kernel,
+                                     std::span<const Vec2> compatible);
+
 struct DivergenceInputs {
   std::span<const Kind> kind;
-  std::span<const std::int64_t> mirror;      ///< per particle: wall particle of a dummy
+  std::span<const std::int64_t> mirror; ///< per particle: wall particle of a dummy
   std::span<const std::uint8_t> free_surface;
   double near_surface_det = 0.8;
   std::span<const Vec2> compatible_kernel; ///< per pair, for the compatible forms

@@ -62,7 +62,8 @@ Eigen::VectorXd ProjectionProbe::divergence(const Eigen::VectorXd& v) const {
   if (composite_) { // G_T^T W v: the exact adjoint of G, per unknown (divided by its volume)
     Eigen::VectorXd Wv(v.size());
     for (std::size_t a = 0; a < fluid_.size(); ++a)
-      Wv.segment<2>(2 * static_cast<Eigen::Index>(a)) = f_.geometry.volume[fluid_[a]] * v.segment<2>(2 * static_cast<Eigen::Index>(a));
+      Wv.segment<2>(2 * static_cast<Eigen::Index>(a)) =
+          f_.geometry.volume[fluid_[a]] * v.segment<2>(2 * static_cast<Eigen::Index>(a));
     return f_.composite.GT.transpose() * Wv;
   }
   const std::vector<Vec2> field = scatterVelocity(*this, v);
@@ -81,7 +82,8 @@ void ProjectionProbe::apply(const Eigen::VectorXd& v, Eigen::VectorXd& out) cons
   if (composite_) { // v - dt/rho G_T A^-1 G_T^T W (rho/dt) v, then the guard
     Eigen::VectorXd Wv(v.size());
     for (std::size_t a = 0; a < fluid_.size(); ++a)
-      Wv.segment<2>(2 * static_cast<Eigen::Index>(a)) = f_.geometry.volume[fluid_[a]] * v.segment<2>(2 * static_cast<Eigen::Index>(a));
+      Wv.segment<2>(2 * static_cast<Eigen::Index>(a)) =
+          f_.geometry.volume[fluid_[a]] * v.segment<2>(2 * static_cast<Eigen::Index>(a));
     const Eigen::VectorXd x = factor_->lu.solve(Eigen::VectorXd(f_.composite.GT.transpose() * Wv));
     const Eigen::VectorXd corrected = v - f_.composite.GT * x;
     std::vector<Vec2> w = scatterVelocity(*this, corrected);
@@ -134,8 +136,8 @@ ModeLocation locateMode(const ProjectionProbe& probe, const Eigen::VectorXcd& mo
     for (std::size_t k = f.geometry.neighbours.offsets[i]; k < f.geometry.neighbours.offsets[i + 1];
          ++k) {
       const Kind kj = f.state.kind[f.geometry.neighbours.indices[k]];
-      by_wall = by_wall || ((kj == Kind::Wall || kj == Kind::Piston) &&
-                            f.geometry.r_ij[k].norm() < near);
+      by_wall =
+          by_wall || ((kj == Kind::Wall || kj == Kind::Piston) && f.geometry.r_ij[k].norm() < near);
     }
     const double d = f.geometry.det_L[i];
     if (f.state.free_surface[i])

@@ -80,11 +80,11 @@ struct ModeLocation {
 ModeLocation locateMode(const ProjectionProbe& probe, const Eigen::VectorXcd& mode);
 
 struct SpectrumReport {
-  std::string method;                 ///< "arnoldi" or "dense + arnoldi"
-  double radius = 0;                  ///< largest |lambda| found
-  std::size_t above_one = 0;          ///< eigenvalues with |lambda| > 1 + 1e-6 (Arnoldi: of
-                                      ///< those it found)
-  double norm2 = -1;                  ///< |P|_2 (dense only; -1 otherwise)
+  std::string method;                        ///< "arnoldi" or "dense + arnoldi"
+  double radius = 0;                         ///< largest |lambda| found
+  std::size_t above_one = 0;                 ///< eigenvalues with |lambda| > 1 + 1e-6 (Arnoldi: of
+                                             ///< those it found)
+  double norm2 = -1;                         ///< |P|_2 (dense only; -1 otherwise)
   std::vector<std::complex<double>> leading; ///< largest |lambda| first
   std::vector<Eigen::VectorXcd> modes;       ///< their eigenvectors
 };

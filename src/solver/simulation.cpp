@@ -33,8 +33,8 @@ NumericalFailure::NumericalFailure(std::string check_, std::int64_t step_, doubl
         m << ": " << detail;
         return m.str();
       }()),
-      check(std::move(check_)), step(step_), time(time_), particle(particle_),
-      position(position_) {}
+      check(std::move(check_)), step(step_), time(time_), particle(particle_), position(position_) {
+}
 
 namespace {
 
@@ -76,10 +76,10 @@ struct Simulation::Impl {
   /// free surface (surface method none), where a low det L only means disorder.
   double near_surface_det;
   NeighbourCache neighbour_cache; ///< one cell-list search serves several phases and steps
-  Geometry geometry; ///< geometry of the positions the current phase works on
+  Geometry geometry;              ///< geometry of the positions the current phase works on
   Sph2Geometry sph2;
   PpeSystem ppe;
-  CompositePpe composite; ///< the least-squares PPE, when the scheme uses it
+  CompositePpe composite;      ///< the least-squares PPE, when the scheme uses it
   CompatibleKernel compatible; ///< built after the surface detection when the scheme uses it
   std::vector<Vec2> start_position;
 
@@ -87,13 +87,11 @@ struct Simulation::Impl {
       : def(d), state(std::move(initial)),
         kernel(makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx)),
         w_dx(std::visit([&](const auto& k) { return k.w(d.dx); }, kernel)),
-        viscous(d.physics.kinematic_viscosity > 0.0),
-        sph2_needed(needsSph2(d.scheme, viscous)), mirror(dummyMirrors(state)),
-        wall_normal(wallNormals(state, kernelSupport(kernel))),
+        viscous(d.physics.kinematic_viscosity > 0.0), sph2_needed(needsSph2(d.scheme, viscous)),
+        mirror(dummyMirrors(state)), wall_normal(wallNormals(state, kernelSupport(kernel))),
         solver(makeLinearSolver(d.scheme.solver)),
-        near_surface_det(d.scheme.surface.method == SurfaceMethod::None
-                             ? -1.0
-                             : d.scheme.ppe.near_surface_det) {
+        near_surface_det(
+            d.scheme.surface.method == SurfaceMethod::None ? -1.0 : d.scheme.ppe.near_surface_det) {
     def.validate();
     state.checkConsistent();
     rho_ref = reference ? *reference : referenceDensity();
@@ -102,7 +100,7 @@ struct Simulation::Impl {
   // --- the phases of one step -------------------------------------------------------------
   void updateNeighbours(std::span<const Vec2> positions) {
     NeighbourList list = std::move(geometry.neighbours); // its storage, refilled
-    geometry.neighbours = NeighbourList{};                // valid (empty) should find throw
+    geometry.neighbours = NeighbourList{};               // valid (empty) should find throw
     {
       PhaseTimer t(diag.seconds.neighbours);
       neighbour_cache.find(positions, kernelSupport(kernel), def.periodic, list);
@@ -192,17 +190,22 @@ struct Simulation::Impl {
           stencil.weak_row[i] && next.kind[i] == Kind::Fluid && !next.free_surface[i];
     assemblePpe(geometry, stencil, ppeInputs(), pressureSource(), ppe);
     if (def.scheme.ppe.laplacian == PpeLaplacian::Composite)
-      assembleCompositePpe(geometry, gradientKernelOfStep(), ppe, ppeInputs(), next.velocity,
-                           densitySource(), def.scheme.ppe.composite_penalty, composite);
+      assembleCompositePpe(
+          geometry, gradientKernel(geometry, def.scheme.gradient_kernel, compatible.K), ppe,
+          ppeInputs(), next.velocity, densitySource(), def.scheme.ppe.composite_penalty, composite);
   }
 
-  /// The per-pair kernel of the difference-form pressure gradient.
-  std::span<const Vec2> gradientKernelOfStep() const {
-    switch (def.scheme.gradient_kernel) {
-    case GradientKernel::Standard: return geometry.grad_w;
-    case GradientKernel::Compatible: return compatible.K;
-    default: return geometry.grad_w_corrected;
-    }
+  /// A x = b from the guess in x, reported in the diagnostics; a failure to converge is a
+  /// numerical failure unless the settings say otherwise.
+  void solveSystem(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    solver->compute(A);
+    const SolveReport report = solver->solve(b, x);
+    diag.ppe_iterations = report.iterations;
+    diag.ppe_residual = report.residual;
+    diag.ppe_converged = report.converged;
+    if (!report.converged && def.scheme.solver.fail_on_no_convergence)
+      throw NumericalFailure("PPE", next.step + 1, next.time + def.time.dt, -1, Vec2::Zero(),
+                             solver->name() + ": " + report.message);
   }
 
   /// The composite PPE: solve for the fluid unknowns, then every pressure from them.
@@ -211,14 +214,7 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < next.size(); ++i)
       if (composite.unknown_of[i] >= 0)
         x[composite.unknown_of[i]] = next.pressure[i];
-    solver->compute(composite.A);
-    const SolveReport report = solver->solve(composite.b, x);
-    diag.ppe_iterations = report.iterations;
-    diag.ppe_residual = report.residual;
-    diag.ppe_converged = report.converged;
-    if (!report.converged && def.scheme.solver.fail_on_no_convergence)
-      throw NumericalFailure("PPE", next.step + 1, next.time + def.time.dt, -1, Vec2::Zero(),
-                             solver->name() + ": " + report.message);
+    solveSystem(composite.A, composite.b, x);
     compositePressure(composite, x, next.pressure);
   }
 
@@ -229,14 +225,7 @@ struct Simulation::Impl {
       return;
     }
     Eigen::VectorXd x = gatherPressure(ppe, next.pressure);
-    solver->compute(ppe.A);
-    const SolveReport report = solver->solve(ppe.b, x);
-    diag.ppe_iterations = report.iterations;
-    diag.ppe_residual = report.residual;
-    diag.ppe_converged = report.converged;
-    if (!report.converged && def.scheme.solver.fail_on_no_convergence)
-      throw NumericalFailure("PPE", next.step + 1, next.time + def.time.dt, -1, Vec2::Zero(),
-                             solver->name() + ": " + report.message);
+    solveSystem(ppe.A, ppe.b, x);
     scatterPressure(ppe, ppeInputs(), x, next.pressure);
     if (def.scheme.ppe.clamp_negative_pressure)
       for (double& p : next.pressure)
@@ -408,7 +397,7 @@ struct Simulation::Impl {
     updateNeighbours(next.position);
     detectFreeSurface();
     assemblePressure();
-    FrozenProjection f{def,    next,        geometry,         sph2, sph2_needed, ppe,
+    FrozenProjection f{def,    next,        geometry,         sph2, sph2_needed,  ppe,
                        mirror, wall_normal, near_surface_det, {},   compatible.K, composite};
     solvePressure();
     correctVelocity(&f.guard);
@@ -442,11 +431,23 @@ Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
-const StepDiagnostics& Simulation::step() { return impl_->step(); }
-FrozenProjection Simulation::freezeProjection() { return impl_->freeze(); }
-const ParticleSet& Simulation::state() const { return impl_->state; }
-const StepDiagnostics& Simulation::diagnostics() const { return impl_->diag; }
-const CaseDefinition& Simulation::definition() const { return impl_->def; }
-double Simulation::referenceDensity() const { return impl_->rho_ref; }
+const StepDiagnostics& Simulation::step() {
+  return impl_->step();
+}
+FrozenProjection Simulation::freezeProjection() {
+  return impl_->freeze();
+}
+const ParticleSet& Simulation::state() const {
+  return impl_->state;
+}
+const StepDiagnostics& Simulation::diagnostics() const {
+  return impl_->diag;
+}
+const CaseDefinition& Simulation::definition() const {
+  return impl_->def;
+}
+double Simulation::referenceDensity() const {
+  return impl_->rho_ref;
+}
 
 } // namespace isph2

@@ -102,8 +102,8 @@ TEST_CASE("projection probe: the paper's projection amplifies on disordered part
   const SpectrumReport r = projectionSpectrum(composite, 1, 2000);
   const ProjectionQuality q = projectionQuality(composite);
   INFO("composite: radius " << r.radius << " (" << r.method << "), |P| " << r.norm2
-                            << ", idempotence " << q.idempotence << ", uniform "
-                            << q.uniform_change << ", rotation " << q.rotation_change);
+                            << ", idempotence " << q.idempotence << ", uniform " << q.uniform_change
+                            << ", rotation " << q.rotation_change);
   CHECK(r.radius <= 1.0 + 1e-9);
   CHECK(r.above_one == 0);
   CHECK(r.norm2 <= 1.0 + 1e-9);
