@@ -60,11 +60,7 @@ std::vector<Vec2> scatterVelocity(const ProjectionProbe& probe, const Eigen::Vec
 
 Eigen::VectorXd ProjectionProbe::divergence(const Eigen::VectorXd& v) const {
   if (composite_) { // G_T^T W v: the exact adjoint of G, per unknown (divided by its volume)
-    Eigen::VectorXd Wv(v.size());
-    for (std::size_t a = 0; a < fluid_.size(); ++a)
-      Wv.segment<2>(2 * static_cast<Eigen::Index>(a)) =
-          f_.geometry.volume[fluid_[a]] * v.segment<2>(2 * static_cast<Eigen::Index>(a));
-    return f_.composite.GT.transpose() * Wv;
+    return f_.composite.GT.transpose() * volumeWeighted(v);
   }
   const std::vector<Vec2> field = scatterVelocity(*this, v);
   const std::vector<double> div = velocityDivergence(
@@ -80,16 +76,9 @@ Eigen::VectorXd ProjectionProbe::divergence(const Eigen::VectorXd& v) const {
 void ProjectionProbe::apply(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
   const double rho0 = f_.def.physics.density, dt = f_.def.time.dt;
   if (composite_) { // v - dt/rho G_T A^-1 G_T^T W (rho/dt) v, then the guard
-    Eigen::VectorXd Wv(v.size());
-    for (std::size_t a = 0; a < fluid_.size(); ++a)
-      Wv.segment<2>(2 * static_cast<Eigen::Index>(a)) =
-          f_.geometry.volume[fluid_[a]] * v.segment<2>(2 * static_cast<Eigen::Index>(a));
-    const Eigen::VectorXd x = factor_->lu.solve(Eigen::VectorXd(f_.composite.GT.transpose() * Wv));
-    const Eigen::VectorXd corrected = v - f_.composite.GT * x;
-    std::vector<Vec2> w = scatterVelocity(*this, corrected);
-    for (const auto& [i, n] : f_.guard)
-      w[i] -= w[i].dot(n) * n;
-    out = gather(w);
+    const Eigen::VectorXd x =
+        factor_->lu.solve(Eigen::VectorXd(f_.composite.GT.transpose() * volumeWeighted(v)));
+    out = guarded(scatterVelocity(*this, v - f_.composite.GT * x));
     return;
   }
   // b = -(rho0/dt) D v on fluid rows; wall rows are homogeneous (their gravity and piston
@@ -113,9 +102,22 @@ void ProjectionProbe::apply(const Eigen::VectorXd& v, Eigen::VectorXd& out) cons
   std::vector<Vec2> w = scatterVelocity(*this, v);
   for (std::uint32_t i : fluid_)
     w[i] -= dt / f_.state.density[i] * grad[i];
+  out = guarded(std::move(w));
+}
+
+Eigen::VectorXd ProjectionProbe::volumeWeighted(const Eigen::VectorXd& v) const {
+  Eigen::VectorXd Wv(v.size());
+  for (std::size_t a = 0; a < fluid_.size(); ++a) {
+    const auto k = 2 * static_cast<Eigen::Index>(a);
+    Wv.segment<2>(k) = f_.geometry.volume[fluid_[a]] * v.segment<2>(k);
+  }
+  return Wv;
+}
+
+Eigen::VectorXd ProjectionProbe::guarded(std::vector<Vec2> w) const {
   for (const auto& [i, n] : f_.guard)
     w[i] -= w[i].dot(n) * n;
-  out = gather(w);
+  return gather(w);
 }
 
 ModeLocation locateMode(const ProjectionProbe& probe, const Eigen::VectorXcd& mode) {

@@ -5,8 +5,9 @@
 //   P dv = guard(dv - dt/rho G A^-1 b(dv)),  b(dv) = -(rho/dt) D dv (fluid rows, walls at rest)
 // is what amplifies or damps a velocity perturbation from one step to the next. The wall
 // guard enters as its linearisation about the step's own state (the components it removed
-// there); the positions' coupling (r^{n+1} depends on v^{n+1}) is left out and is measured by
-// the twin-run growth test instead.
+// there); the pressure clamps (clamp_negative_pressure, the symmetric form's wall clamp) are
+// left out; the positions' coupling (r^{n+1} depends on v^{n+1}) is left out and is measured
+// by the twin-run growth test instead.
 #pragma once
 
 #include "cases/case_definition.hpp"
@@ -62,6 +63,11 @@ public:
   Eigen::VectorXd gather(const std::vector<Vec2>& field) const;
 
 private:
+  /// W v: each fluid velocity times its particle's volume.
+  Eigen::VectorXd volumeWeighted(const Eigen::VectorXd& v) const;
+  /// The wall guard's linearisation applied to per-particle velocities, gathered.
+  Eigen::VectorXd guarded(std::vector<Vec2> w) const;
+
   FrozenProjection f_;
   std::vector<std::uint32_t> fluid_;
   struct Factor;
