@@ -149,15 +149,7 @@ TEST_CASE("an AMG solver held to an impossible budget reports the failure", "[so
 TEST_CASE("a simulation with bicgstab_amg keeps the pressures of bicgstab_ilu0", "[solver][amg]") {
   // A rotating square of 400 particles, 15 steps: the hierarchy is kept over steps 2-10
   // (amg_setup_interval 10) and rebuilt at step 11; each solve to 1e-10.
-  CaseDefinition d;
-  d.name = "rotating square test";
-  d.dx = 0.05;
-  d.fluid.push_back({Vec2(-0.5, -0.5), Vec2(1.0, 1.0)});
-  d.domain_lo = Vec2(-2, -2);
-  d.domain_hi = Vec2(2, 2);
-  d.initial.velocity = InitialVelocity::RigidRotation;
-  d.initial.omega = 1.0;
-  d.time.dt = 1e-3;
+  CaseDefinition d = test::rotatingSquareCase(0.05);
   d.scheme.solver.tolerance = 1e-10;
   CaseDefinition amg = d;
   amg.scheme.solver.kind = LinearSolverKind::BicgstabAmg;

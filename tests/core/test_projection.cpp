@@ -8,6 +8,8 @@
 #include "solver/simulation.hpp"
 #include "surface/free_surface.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -18,17 +20,11 @@ namespace {
 
 /// The paper's rotating square (no walls, no gravity), coarse and disordered.
 CaseDefinition rotatingSquare(double dx, double disorder) {
-  CaseDefinition d;
-  d.name = "rotating square test";
-  d.dx = dx;
-  d.fluid.push_back({Vec2(-0.5, -0.5), Vec2(1.0, 1.0)});
+  CaseDefinition d = test::rotatingSquareCase(dx);
   d.domain_lo = Vec2(-2.5, -2.5);
   d.domain_hi = Vec2(2.5, 2.5);
-  d.initial.velocity = InitialVelocity::RigidRotation;
-  d.initial.omega = 1.0;
   d.initial.pressure = InitialPressure::RotatingSquareSeries;
   d.initial.disorder = disorder;
-  d.time.dt = 1e-3;
   return d;
 }
 

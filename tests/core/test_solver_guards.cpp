@@ -5,6 +5,8 @@
 #include "physics/wall_guard.hpp"
 #include "solver/simulation.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -34,15 +36,7 @@ TEST_CASE("the wall guard holds only fluid closer than one spacing that moves in
 
 TEST_CASE("clamp_negative_pressure sets exactly the negative pressures of the solve to 0",
           "[solver]") {
-  CaseDefinition d;
-  d.name = "rotating square test";
-  d.dx = 0.05;
-  d.fluid.push_back({Vec2(-0.5, -0.5), Vec2(1.0, 1.0)});
-  d.domain_lo = Vec2(-2, -2);
-  d.domain_hi = Vec2(2, 2);
-  d.initial.velocity = InitialVelocity::RigidRotation;
-  d.initial.omega = 1.0;
-  d.time.dt = 1e-3;
+  CaseDefinition d = test::rotatingSquareCase(0.05);
   CaseDefinition clamped = d;
   clamped.scheme.ppe.clamp_negative_pressure = true;
   Simulation keep(d, buildParticles(d)), clamp(clamped, buildParticles(clamped));

@@ -1,6 +1,7 @@
 // Particle arrangements shared by the core tests.
 #pragma once
 
+#include "cases/case_definition.hpp"
 #include "particles/particle_set.hpp"
 
 #include <cstdint>
@@ -8,6 +9,21 @@
 #include <vector>
 
 namespace isph2::test {
+
+/// The paper's rotating square, coarse: a 1 m square of fluid spinning at 1 rad/s about its
+/// centre, no walls, no gravity, dt 1e-3 s, a +-2 m domain. Tests add what they vary.
+inline CaseDefinition rotatingSquareCase(double dx) {
+  CaseDefinition d;
+  d.name = "rotating square test";
+  d.dx = dx;
+  d.fluid.push_back({Vec2(-0.5, -0.5), Vec2(1.0, 1.0)});
+  d.domain_lo = Vec2(-2, -2);
+  d.domain_hi = Vec2(2, 2);
+  d.initial.velocity = InitialVelocity::RigidRotation;
+  d.initial.omega = 1.0;
+  d.time.dt = 1e-3;
+  return d;
+}
 
 /// nx x ny lattice with spacing dx, lower-left particle at (dx/2, dx/2), each coordinate
 /// perturbed uniformly in [-perturbation, perturbation] * dx (fixed seed: reproducible).
