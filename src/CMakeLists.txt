@@ -31,6 +31,7 @@ add_library(isph2_core STATIC
   solver/simulation.cpp
   solver/projection_parts.cpp
   solver/projection_probe.cpp
+  solver/step_map_probe.cpp
   cases/scene_builder.cpp
   pressure/linear_solver.cpp
   pressure/ppe.cpp

@@ -6,11 +6,18 @@
 #include "cases/scene_builder.hpp"
 #include "solver/projection_probe.hpp"
 #include "solver/simulation.hpp"
+#include "solver/step_map_probe.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 namespace isph2::app {
 namespace {
@@ -37,40 +44,203 @@ void printMode(const ProjectionProbe& probe, std::size_t k, std::complex<double>
               s.free_surface[loc.peak] ? " (surface)" : "");
 }
 
+/// The difference of two runs' fluid particles, positions scaled by 1/dt so both halves
+/// are velocities: the state of a perturbation of the full step map (r, v) -> (r, v).
+struct StepDifference {
+  std::vector<Vec2> dr, dv; // per fluid particle, in the order of the ParticleSet
+  double norm() const {
+    double s = 0.0;
+    for (std::size_t a = 0; a < dr.size(); ++a)
+      s += dr[a].squaredNorm() + dv[a].squaredNorm();
+    return std::sqrt(s);
+  }
+  double velocityShare() const {
+    double v = 0.0, t = 0.0;
+    for (std::size_t a = 0; a < dr.size(); ++a) {
+      v += dv[a].squaredNorm();
+      t += dr[a].squaredNorm() + dv[a].squaredNorm();
+    }
+    return t > 0 ? v / t : 0.0;
+  }
+};
+
+StepDifference difference(const ParticleSet& a, const ParticleSet& b, double dt) {
+  StepDifference d;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a.kind[i] == Kind::Fluid) {
+      d.dr.push_back((b.position[i] - a.position[i]) / dt);
+      d.dv.push_back(b.velocity[i] - a.velocity[i]);
+    }
+  return d;
+}
+
+/// `base` with the difference `d` scaled by `scale` added to its fluid particles.
+ParticleSet perturbedBy(const ParticleSet& base, const StepDifference& d, double scale, double dt) {
+  ParticleSet p = base;
+  std::size_t a = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid) {
+      p.position[i] += scale * dt * d.dr[a];
+      p.velocity[i] += scale * d.dv[a];
+      ++a;
+    }
+  return p;
+}
+
+/// Where a perturbation lives, by the projection probe's classes (surface, det L band, near a
+/// wall, interior) of the state it grew on.
+void printLocation(Simulation& at, const StepDifference& d) {
+  const ProjectionProbe probe(at.freezeProjection());
+  const auto& fluid = probe.fluidParticles();
+  if (fluid.size() != d.dv.size())
+    return;
+  Eigen::VectorXcd mode(2 * fluid.size());
+  for (std::size_t a = 0; a < fluid.size(); ++a) {
+    // Both halves count: the energy of particle a in the combined norm.
+    mode[2 * a] = std::hypot(d.dr[a].x(), d.dv[a].x());
+    mode[2 * a + 1] = std::hypot(d.dr[a].y(), d.dv[a].y());
+  }
+  const ModeLocation loc = locateMode(probe, mode);
+  const auto& s = probe.frozen().state;
+  std::printf("  the perturbation: %.0f %% in velocities, %.0f %% in positions / dt; surface "
+              "%.0f %%, det L band %.0f %%, near wall %.0f %%, interior %.0f %%; peak particle "
+              "%u at (%.4f, %.4f)%s\n",
+              100 * d.velocityShare(), 100 * (1 - d.velocityShare()), 100 * loc.surface,
+              100 * loc.det_band, 100 * loc.near_wall, 100 * loc.interior, loc.peak,
+              s.position[loc.peak].x(), s.position[loc.peak].y(),
+              s.free_surface[loc.peak] ? " (surface)" : "");
+}
+
 /// Twin runs from the same state, one with fluid velocities perturbed by `size` (random
-/// directions): the growth of their difference per step.
+/// directions): the growth of their difference (positions / dt and velocities) per step.
+/// The difference is scaled back to `size` whenever it has grown 100-fold, so the twin stays
+/// in the linear range: a power iteration on the full step map, whose mean growth per step
+/// tends to the spectral radius of its linearisation (position coupling included, which the
+/// frozen projection leaves out).
 void perturbationGrowth(const CaseDefinition& def, const Simulation& base, int steps, double size) {
+  const double dt = def.time.dt;
   Simulation a(def, base.state(), base.referenceDensity());
-  ParticleSet perturbed = base.state();
+  StepDifference d;
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
-  double n0 = 0.0;
-  for (std::size_t i = 0; i < perturbed.size(); ++i)
-    if (perturbed.kind[i] == Kind::Fluid) {
-      const Vec2 d(size * normal(rng), size * normal(rng));
-      perturbed.velocity[i] += d;
-      n0 += d.squaredNorm();
+  for (std::size_t i = 0; i < base.state().size(); ++i)
+    if (base.state().kind[i] == Kind::Fluid) {
+      d.dr.push_back(Vec2::Zero());
+      d.dv.push_back(Vec2(normal(rng), normal(rng)));
     }
-  Simulation b(def, std::move(perturbed), base.referenceDensity());
-  n0 = std::sqrt(n0);
-  std::printf("perturbation growth (full step, %.1e m/s per component, dt = %g s):\n", size,
-              def.time.dt);
-  double last = n0;
+  const double n0 = size * std::sqrt(static_cast<double>(2 * d.dv.size()));
+  double scale = n0 / d.norm();
+  auto b = std::make_unique<Simulation>(def, perturbedBy(base.state(), d, scale, dt),
+                                        base.referenceDensity());
+  std::printf("perturbation growth (full step (r, v) -> (r, v), %.1e m/s per component, "
+              "dt = %g s, rescaled at x100):\n",
+              size, dt);
+  double log_growth = 0.0, last = n0;
   for (int s = 1; s <= steps; ++s) {
     a.step();
-    b.step();
-    double d2 = 0.0;
-    for (std::size_t i = 0; i < a.state().size(); ++i)
-      if (a.state().kind[i] == Kind::Fluid)
-        d2 += (a.state().velocity[i] - b.state().velocity[i]).squaredNorm();
-    const double d = std::sqrt(d2);
-    if (s == steps || s % std::max(1, steps / 10) == 0)
-      std::printf("  step %4d: |dv| / |dv0| = %.4e, last step x%.5f, mean per step x%.5f "
-                  "(per second x%.3g)\n",
-                  s, d / n0, d / last, std::pow(d / n0, 1.0 / s),
-                  std::pow(d / n0, 1.0 / (s * def.time.dt)));
-    last = d;
+    b->step();
+    d = difference(a.state(), b->state(), dt);
+    const double n = d.norm();
+    log_growth += std::log(n / last);
+    last = n;
+    const bool report = s == steps || s % std::max(1, steps / 10) == 0;
+    if (report)
+      std::printf("  step %4d: growth since start x%.4e, mean per step x%.5f (per second "
+                  "x%.3g)\n",
+                  s, std::exp(log_growth), std::exp(log_growth / s),
+                  std::exp(log_growth / (s * dt)));
+    if (s == steps)
+      printLocation(a, d);
+    if (n > 100 * n0 && s < steps) { // back into the linear range, same direction
+      b = std::make_unique<Simulation>(def, perturbedBy(a.state(), d, n0 / n, dt),
+                                       a.referenceDensity());
+      last = n0;
+    }
   }
+}
+
+/// Spectral radius and the leading modes of the frozen projection, with where they live.
+void printSpectrum(const ProjectionProbe& probe, const AnalyseOptions& options) {
+  const SpectrumReport r = projectionSpectrum(probe, options.modes, options.dense_limit);
+  std::printf("spectral radius %.8f (%s), eigenvalues with |lambda| > 1 + 1e-6: %zu%s", r.radius,
+              r.method.c_str(), r.above_one, r.method == "arnoldi" ? " (of those found)" : "");
+  if (r.norm2 >= 0)
+    std::printf(", |P|_2 = %.4g", r.norm2);
+  std::printf("\n");
+  for (std::size_t k = 0; k < r.leading.size(); ++k)
+    printMode(probe, k, r.leading[k], r.modes[k]);
+}
+
+/// The leading eigenvalues of the full step's linearisation (solver/step_map_probe.hpp) and
+/// where their modes live, classified on the frozen projection at the same state.
+void printStepMap(const CaseDefinition& def, Simulation& sim, const ProjectionProbe& probe,
+                  int modes) {
+  const StepMapSpectrum r = stepMapSpectrum(def, sim.state(), sim.referenceDensity(), modes);
+  std::printf("full step map (r, v) -> (r, v) linearised (%d steps of finite differences):\n",
+              r.steps_taken);
+  const auto& fluid = probe.fluidParticles();
+  for (std::size_t k = 0; k < r.modes.size(); ++k) {
+    const StepMapMode& m = r.modes[k];
+    if (m.position_share.size() != fluid.size())
+      throw std::runtime_error("analyse: the step map's particles differ from the probe's");
+    Eigen::VectorXcd share(2 * fluid.size());
+    double in_positions = 0.0, total = 0.0;
+    for (std::size_t a = 0; a < fluid.size(); ++a) {
+      share[2 * a] = std::sqrt(m.position_share[a] + m.velocity_share[a]);
+      share[2 * a + 1] = 0.0;
+      in_positions += m.position_share[a];
+      total += m.position_share[a] + m.velocity_share[a];
+    }
+    const ModeLocation loc = locateMode(probe, share);
+    const auto& s = probe.frozen().state;
+    std::printf("  mode %zu: lambda = %.6f%+.6fi (|lambda| = %.6f); %.0f %% in positions / dt; "
+                "surface %.0f %%, det L band %.0f %%, near wall %.0f %%, interior %.0f %%; peak "
+                "particle %u at (%.4f, %.4f)%s\n",
+                k + 1, m.lambda.real(), m.lambda.imag(), std::abs(m.lambda),
+                100 * in_positions / total, 100 * loc.surface, 100 * loc.det_band,
+                100 * loc.near_wall, 100 * loc.interior, loc.peak, s.position[loc.peak].x(),
+                s.position[loc.peak].y(), s.free_surface[loc.peak] ? " (surface)" : "");
+  }
+}
+
+/// The surface's restoring matrix (solver/step_map_probe.hpp): its eigenvalues, the most
+/// positive first (a positive one grows), and the zig-zag shape's Rayleigh quotient.
+void printSurfaceStiffness(const CaseDefinition& def, const Simulation& sim) {
+  const SurfaceStiffness s = surfaceStiffness(def, sim.state(), sim.referenceDensity());
+  const auto n = s.accel_per_metre.rows();
+  if (n == 0) {
+    std::printf("surface stiffness: no surface particle away from the walls\n");
+    return;
+  }
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(s.accel_per_metre, true);
+  std::vector<Eigen::Index> order(n);
+  for (Eigen::Index k = 0; k < n; ++k)
+    order[k] = k;
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return eig.eigenvalues()[a].real() > eig.eigenvalues()[b].real();
+  });
+  Eigen::VectorXd zigzag(n), sym_eig;
+  for (Eigen::Index a = 0; a < n; ++a)
+    zigzag[a] = a % 2 ? -1.0 : 1.0;
+  const Eigen::MatrixXd sym = 0.5 * (s.accel_per_metre + s.accel_per_metre.transpose());
+  sym_eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym).eigenvalues();
+  std::printf("surface stiffness (vertical acceleration per metre of vertical displacement, %td "
+              "surface particles away from the walls) [1/s^2]; restoring < 0:\n",
+              n);
+  std::printf("  eigenvalues, largest real part first:");
+  for (Eigen::Index k = 0; k < std::min<Eigen::Index>(n, 6); ++k)
+    std::printf(" %.4g%+.3gi", eig.eigenvalues()[order[k]].real(),
+                eig.eigenvalues()[order[k]].imag());
+  std::printf("\n  most negative: %.4g; symmetric part from %.4g to %.4g; zig-zag Rayleigh "
+              "quotient %.4g; growth per step of the largest, 1 + dt sqrt(lambda): x%.5f\n",
+              eig.eigenvalues()[order[n - 1]].real(), sym_eig[0], sym_eig[n - 1],
+              zigzag.dot(s.accel_per_metre * zigzag) / zigzag.squaredNorm(),
+              1.0 + def.time.dt * std::sqrt(std::max(0.0, eig.eigenvalues()[order[0]].real())));
+  const Eigen::VectorXcd lead = eig.eigenvectors().col(order[0]);
+  std::printf("  the largest's shape (surface particles by x):");
+  for (Eigen::Index a = 0; a < n; ++a)
+    std::printf(" %.2f", lead[a].real() / lead.cwiseAbs().maxCoeff());
+  std::printf("\n");
 }
 
 } // namespace
@@ -96,14 +266,12 @@ int analyseCommand(const CaseArguments& args, const AnalyseOptions& options) {
               q.idempotence, q.divergence_left, q.divergence_left2);
   std::printf("consistency: uniform flow changed by %.3e, rigid rotation by %.3e (relative)\n",
               q.uniform_change, q.rotation_change);
-  const SpectrumReport r = projectionSpectrum(probe, options.modes, options.dense_limit);
-  std::printf("spectral radius %.8f (%s), eigenvalues with |lambda| > 1 + 1e-6: %zu%s", r.radius,
-              r.method.c_str(), r.above_one, r.method == "arnoldi" ? " (of those found)" : "");
-  if (r.norm2 >= 0)
-    std::printf(", |P|_2 = %.4g", r.norm2);
-  std::printf("\n");
-  for (std::size_t k = 0; k < r.leading.size(); ++k)
-    printMode(probe, k, r.leading[k], r.modes[k]);
+  if (options.modes > 0)
+    printSpectrum(probe, options);
+  if (options.surface_stiffness)
+    printSurfaceStiffness(def, sim);
+  if (options.step_modes > 0)
+    printStepMap(def, sim, probe, options.step_modes);
   if (options.growth_steps > 0)
     perturbationGrowth(def, sim, options.growth_steps, options.perturbation);
   std::fflush(stdout);

@@ -1,0 +1,55 @@
+// The full time step as a map of the state, (r, v) -> (r, v), linearised at one state by
+// finite differences, for `isph2 analyse --step-modes` (docs/projection_stability.md).
+// The frozen projection (projection_probe.hpp) holds the positions fixed; this map keeps
+// what it leaves out: a position change alters the gradient and divergence stencils, the
+// surface flags' geometry and the pressure, and the positions follow the new velocities.
+// An eigenvalue of modulus > 1 is a perturbation that grows by that factor every step.
+#pragma once
+
+#include "cases/case_definition.hpp"
+#include "particles/particle_set.hpp"
+
+#include <Eigen/Core>
+
+#include <complex>
+#include <cstdint>
+#include <vector>
+
+namespace isph2 {
+
+struct StepMapMode {
+  std::complex<double> lambda;
+  /// Per fluid particle (in ParticleSet order): the mode's squared modulus in positions / dt
+  /// and in velocities.
+  std::vector<double> position_share, velocity_share;
+};
+
+struct StepMapSpectrum {
+  std::vector<StepMapMode> modes; ///< largest |lambda| first
+  int steps_taken = 0;            ///< full steps the finite differences cost
+};
+
+/// The `nev` eigenvalues of largest modulus of the linearised step map at `state` (Arnoldi,
+/// Spectra), each column a finite difference of one full step with `size` per component
+/// (positions as positions / dt, so both halves are velocities). Use a direct PPE solver
+/// (solver.type = "cholmod"): an iterative solver's tolerance is noise at this size.
+StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& state,
+                                double reference_density, int nev, double size = 1e-8);
+
+/// How the free surface pulls back when it is displaced: column c is the vertical
+/// acceleration of every listed surface particle after one full step, per metre of vertical
+/// displacement of surface particle c (finite difference of `size` metres). The listed
+/// particles are the surface particles farther than `wall_margin` spacings from every wall
+/// particle (the wall guard's on/off threshold sits exactly at one spacing from the wall, so
+/// a displacement there is not differentiable). Physical gravity waves make the matrix
+/// restoring: its eigenvalues are -omega^2 < 0; one > 0 is a surface shape that grows
+/// without oscillating, by about 1 + dt sqrt(lambda) per step.
+struct SurfaceStiffness {
+  std::vector<std::uint32_t> particles; ///< the columns' particles, by x
+  Eigen::MatrixXd accel_per_metre;      ///< [1/s^2]
+};
+SurfaceStiffness surfaceStiffness(const CaseDefinition& def, const ParticleSet& state,
+                                  double reference_density, double wall_margin = 2.0,
+                                  double size = 1e-8);
+
+} // namespace isph2
