@@ -2,6 +2,10 @@
 add_executable(isph2_bench_operators bench_operators.cpp)
 target_link_libraries(isph2_bench_operators PRIVATE isph2_core)
 isph2_set_warnings(isph2_bench_operators)
+# How far one particle's displacement reaches into the compatible kernel (prints a table).
+add_executable(isph2_bench_kernel_sensitivity kernel_sensitivity.cpp)
+target_link_libraries(isph2_bench_kernel_sensitivity PRIVATE isph2_core)
+isph2_set_warnings(isph2_bench_kernel_sensitivity)
 
 # Smoke test of the trade study (bench/trade_study.py --quick on the smallest problem: the
 # operator table and two short hydrostatic runs, a few seconds): the script drives both

@@ -143,11 +143,12 @@ bool solveCorrections(const Geometry& g, std::span<const Kind> kind,
 } // namespace
 
 void buildCompatibleKernel(const Geometry& g, std::span<const Kind> kind,
-                           std::span<const std::uint8_t> free_surface, CompatibleKernel& out) {
+                           std::span<const std::uint8_t> free_surface, CompatibleKernel& out,
+                           double reach) {
   // Corrections on the closer pairs only: the constraint system is then 4x cheaper to
   // factorise (1,908-particle tank), and close pairs are where the weight puts them anyway.
   // At 0.5 support the constraints could not all be met near corners; all pairs then.
-  if (!solveCorrections(g, kind, free_surface, 0.6, out) &&
+  if (!solveCorrections(g, kind, free_surface, reach, out) &&
       !solveCorrections(g, kind, free_surface, 1.0, out))
     throw std::runtime_error("compatible kernel: the constraints cannot be met (singular system)");
 }

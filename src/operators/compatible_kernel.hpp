@@ -26,9 +26,12 @@ struct CompatibleKernel {
   double sum_error = 0;         ///< max_k h |sum_j V_j K_kj| over the pressure unknowns
 };
 
-/// Solves for A and beta (one sparse 6N system, N fluid particles) and fills K.
-/// `unknown` marks the fluid particles whose pressure is solved for (not the surface).
+/// Solves for the corrections (one sparse system, 6 rows per pressure unknown, 4 per surface
+/// particle) and fills K. `free_surface` marks the fluid particles whose pressure is not
+/// solved for. The corrections sit on the pairs closer than `reach` supports (all pairs
+/// when that system is singular).
 void buildCompatibleKernel(const Geometry& g, std::span<const Kind> kind,
-                           std::span<const std::uint8_t> free_surface, CompatibleKernel& out);
+                           std::span<const std::uint8_t> free_surface, CompatibleKernel& out,
+                           double reach = 0.6);
 
 } // namespace isph2

@@ -6,6 +6,8 @@
 #include "solver/observables.hpp"
 #include "solver/simulation.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -15,16 +17,7 @@ using namespace isph2;
 namespace {
 
 CaseDefinition hydrostaticTank(double dx) {
-  CaseDefinition d;
-  d.name = "hydrostatic test";
-  d.dx = dx;
-  d.tank = Tank{0.4, 0.4};
-  d.fluid.push_back({Vec2::Zero(), Vec2(0.4, 0.25)});
-  d.domain_lo = Vec2(-0.1, -0.1);
-  d.domain_hi = Vec2(0.5, 0.8);
-  d.physics.gravity = Vec2(0.0, -9.81);
-  d.initial.pressure = InitialPressure::Hydrostatic;
-  d.time.dt = 1e-3;
+  CaseDefinition d = test::hydrostaticTankCase(dx);
   d.observables = ObservableSet::Hydrostatic;
   return d;
 }

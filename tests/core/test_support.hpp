@@ -25,6 +25,22 @@ inline CaseDefinition rotatingSquareCase(double dx) {
   return d;
 }
 
+/// Still water at rest in an open tank (walls at x = 0 and width, floor at y = 0, 0.4 m
+/// high), hydrostatic pressure, gravity, dt 1e-3 s.
+inline CaseDefinition hydrostaticTankCase(double dx, double width = 0.4, double depth = 0.25) {
+  CaseDefinition d;
+  d.name = "hydrostatic test";
+  d.dx = dx;
+  d.tank = Tank{width, 0.4};
+  d.fluid.push_back({Vec2::Zero(), Vec2(width, depth)});
+  d.domain_lo = Vec2(-0.1, -0.1);
+  d.domain_hi = Vec2(width + 0.1, 0.8);
+  d.physics.gravity = Vec2(0.0, -9.81);
+  d.initial.pressure = InitialPressure::Hydrostatic;
+  d.time.dt = 1e-3;
+  return d;
+}
+
 /// nx x ny lattice with spacing dx, lower-left particle at (dx/2, dx/2), each coordinate
 /// perturbed uniformly in [-perturbation, perturbation] * dx (fixed seed: reproducible).
 inline std::vector<Vec2> lattice(int nx, int ny, double dx, double perturbation = 0.0,

@@ -1,0 +1,45 @@
+// The full step's position coupling, which the frozen projection leaves out
+// (solver/step_map_probe; docs/projection_stability.md): how a displaced free surface is
+// pulled back.
+#include "cases/scene_builder.hpp"
+#include "solver/simulation.hpp"
+#include "solver/step_map_probe.hpp"
+
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Eigenvalues>
+
+using namespace isph2;
+
+namespace {
+
+/// The largest real part among the surface stiffness matrix's eigenvalues [1/s^2], after
+/// 20 steps of the coarse tank (the PPE solved directly: finite differences of 1e-8 m).
+double largestSurfaceStiffness(CaseDefinition d) {
+  Simulation sim(d, buildParticles(d));
+  for (int s = 0; s < 20; ++s)
+    sim.step();
+  const SurfaceStiffness s = surfaceStiffness(d, sim.state(), sim.referenceDensity());
+  REQUIRE(s.particles.size() >= 10);
+  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(s.accel_per_metre).eigenvalues();
+  return lambda.real().maxCoeff();
+}
+
+} // namespace
+
+TEST_CASE("surface stiffness: the paper's projection pulls every displaced surface shape "
+          "back; the compatible kernel's composite projection pushes one further",
+          "[projection]") {
+  CaseDefinition d = test::hydrostaticTankCase(0.025, 0.5, 0.3);
+  d.scheme.solver.kind = LinearSolverKind::Umfpack;
+  // Measured at this resolution: the slowest restoring shape at -21 1/s^2.
+  CHECK(largestSurfaceStiffness(d) < 0.0);
+  d.scheme.ppe.laplacian = PpeLaplacian::Composite;
+  d.scheme.gradient_kernel = GradientKernel::Compatible;
+  d.scheme.solver.kind = LinearSolverKind::Cholmod;
+  // Measured: +104 1/s^2 (a step-shaped tilt grows x1.010 per step at dt 1e-3 s): the
+  // probe must see it; the fix of issue 15 is to bring this below 0 as well.
+  CHECK(largestSurfaceStiffness(d) > 10.0);
+}
