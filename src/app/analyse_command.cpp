@@ -129,7 +129,7 @@ void perturbationGrowth(const CaseDefinition& def, const Simulation& base, int s
       d.dv.push_back(Vec2(normal(rng), normal(rng)));
     }
   const double n0 = size * std::sqrt(static_cast<double>(2 * d.dv.size()));
-  double scale = n0 / d.norm();
+  const double scale = n0 / d.norm();
   auto b = std::make_unique<Simulation>(def, perturbedBy(base.state(), d, scale, dt),
                                         base.referenceDensity());
   std::printf("perturbation growth (full step (r, v) -> (r, v), %.1e m/s per component, "
@@ -171,10 +171,22 @@ void printSpectrum(const ProjectionProbe& probe, const AnalyseOptions& options) 
     printMode(probe, k, r.leading[k], r.modes[k]);
 }
 
+/// Finite differences of 1e-8 need the PPE solved exactly: say so when it is not.
+void warnIfIterative(const CaseDefinition& def, const char* what) {
+  const LinearSolverKind k = def.scheme.solver.kind;
+  if (k != LinearSolverKind::Umfpack && k != LinearSolverKind::Cholmod)
+    std::fprintf(stderr,
+                 "isph2 analyse: warning: %s uses finite differences of 1e-8, below an "
+                 "iterative solver's tolerance; its figures are noise unless the PPE is solved "
+                 "directly (--set solver.type=umfpack, or cholmod for the composite PPE)\n",
+                 what);
+}
+
 /// The leading eigenvalues of the full step's linearisation (solver/step_map_probe.hpp) and
 /// where their modes live, classified on the frozen projection at the same state.
 void printStepMap(const CaseDefinition& def, Simulation& sim, const ProjectionProbe& probe,
                   int modes) {
+  warnIfIterative(def, "--step-modes");
   const StepMapSpectrum r = stepMapSpectrum(def, sim.state(), sim.referenceDensity(), modes);
   std::printf("full step map (r, v) -> (r, v) linearised (%d steps of finite differences):\n",
               r.steps_taken);
@@ -206,6 +218,7 @@ void printStepMap(const CaseDefinition& def, Simulation& sim, const ProjectionPr
 /// The surface's restoring matrix (solver/step_map_probe.hpp): its eigenvalues, the most
 /// positive first (a positive one grows), and the zig-zag shape's Rayleigh quotient.
 void printSurfaceStiffness(const CaseDefinition& def, const Simulation& sim) {
+  warnIfIterative(def, "--surface-stiffness");
   const SurfaceStiffness s = surfaceStiffness(def, sim.state(), sim.referenceDensity());
   const auto n = s.accel_per_metre.rows();
   if (n == 0) {
