@@ -11,6 +11,7 @@
 #include "operators/compatible_kernel.hpp"
 #include "surface/free_surface.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -102,6 +103,27 @@ int run(const Options& o) {
               o.reach);
   std::printf("largest |K|: compatible %.3e, corrected %.3e; constraint errors %.1e / %.1e\n",
               k_max, corrected_max, k0.consistency_error, k0.sum_error);
+  // The sums S_k = sum_j V_j K_kj (h |S_k|, dimensionless) on the surface row: the discrete
+  // boundary term, which multiplies the surface pressure's departure from the interior's
+  // linear field in the gradient at that particle.
+  double s_compatible = 0.0, s_corrected = 0.0;
+  std::size_t rows = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!surface.free_surface[i])
+      continue;
+    Vec2 a = Vec2::Zero(), b = Vec2::Zero();
+    for (std::size_t e = nl.offsets[i]; e < nl.offsets[i + 1]; ++e) {
+      a += g.volume[nl.indices[e]] * k0.K[e];
+      b += g.volume[nl.indices[e]] * (g.L_inv[i] * g.grad_w[e]);
+    }
+    s_compatible += g.h * a.norm();
+    s_corrected += g.h * b.norm();
+    ++rows;
+  }
+  std::printf("surface row, mean h |sum_j V_j K_kj|: compatible %.3f, corrected %.3f (%zu "
+              "particles)\n",
+              s_compatible / std::max<std::size_t>(rows, 1),
+              s_corrected / std::max<std::size_t>(rows, 1), rows);
   std::printf("| distance from the moved particle | compatible |dK/dr| | corrected |dK/dr| |\n"
               "|---|---|---|\n");
   for (std::size_t b = 0; b < compatible.size(); ++b) {

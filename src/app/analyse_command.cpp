@@ -188,13 +188,18 @@ void printStepMap(const CaseDefinition& def, Simulation& sim, const ProjectionPr
                   int modes) {
   warnIfIterative(def, "--step-modes");
   const StepMapSpectrum r = stepMapSpectrum(def, sim.state(), sim.referenceDensity(), modes);
-  std::printf("full step map (r, v) -> (r, v) linearised (%d steps of finite differences):\n",
-              r.steps_taken);
+  std::printf("full step (r, v) -> (r, v) linearised on %zu fluid particles%s (%d steps of "
+              "finite differences): %zu eigenvalues with |lambda| > 1 + 1e-6\n",
+              r.particles, def.tank ? " away from the walls" : "", r.steps_taken, r.above_one);
   const auto& fluid = probe.fluidParticles();
   for (std::size_t k = 0; k < r.modes.size(); ++k) {
     const StepMapMode& m = r.modes[k];
-    if (m.position_share.size() != fluid.size())
-      throw std::runtime_error("analyse: the step map's particles differ from the probe's");
+    std::printf("  mode %zu: lambda = %.6f%+.6fi (|lambda| = %.6f)", k + 1, m.lambda.real(),
+                m.lambda.imag(), std::abs(m.lambda));
+    if (m.position_share.size() != fluid.size()) { // eigenvalues only (a large system)
+      std::printf("\n");
+      continue;
+    }
     Eigen::VectorXcd share(2 * fluid.size());
     double in_positions = 0.0, total = 0.0;
     for (std::size_t a = 0; a < fluid.size(); ++a) {
@@ -205,10 +210,8 @@ void printStepMap(const CaseDefinition& def, Simulation& sim, const ProjectionPr
     }
     const ModeLocation loc = locateMode(probe, share);
     const auto& s = probe.frozen().state;
-    std::printf("  mode %zu: lambda = %.6f%+.6fi (|lambda| = %.6f); %.0f %% in positions / dt; "
-                "surface %.0f %%, det L band %.0f %%, near wall %.0f %%, interior %.0f %%; peak "
-                "particle %u at (%.4f, %.4f)%s\n",
-                k + 1, m.lambda.real(), m.lambda.imag(), std::abs(m.lambda),
+    std::printf("; %.0f %% in positions / dt; surface %.0f %%, det L band %.0f %%, near wall "
+                "%.0f %%, interior %.0f %%; peak particle %u at (%.4f, %.4f)%s\n",
                 100 * in_positions / total, 100 * loc.surface, 100 * loc.det_band,
                 100 * loc.near_wall, 100 * loc.interior, loc.peak, s.position[loc.peak].x(),
                 s.position[loc.peak].y(), s.free_surface[loc.peak] ? " (surface)" : "");

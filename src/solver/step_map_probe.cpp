@@ -2,7 +2,7 @@
 
 #include "solver/simulation.hpp"
 
-#include <Spectra/GenEigsSolver.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -12,121 +12,110 @@
 namespace isph2 {
 namespace {
 
-/// One full step from `state` with the perturbation x (4 per fluid particle: dr_x/dt,
-/// dr_y/dt, dv_x, dv_y) scaled by eps added; returns the next state's fluid part in the same
-/// layout.
-class StepMap {
-public:
-  StepMap(const CaseDefinition& def, const ParticleSet& state, double rho_ref)
-      : def_(def), state_(state), rho_ref_(rho_ref) {
-    for (std::size_t i = 0; i < state.size(); ++i)
-      if (state.kind[i] == Kind::Fluid)
-        fluid_.push_back(static_cast<std::uint32_t>(i));
-    base_next_ = next(Eigen::VectorXd::Zero(dimension()), 0.0);
-  }
-  Eigen::Index dimension() const { return 4 * static_cast<Eigen::Index>(fluid_.size()); }
-  const std::vector<std::uint32_t>& fluid() const { return fluid_; }
-  int stepsTaken() const { return steps_; }
-
-  Eigen::VectorXd next(const Eigen::VectorXd& x, double eps) {
-    ParticleSet p = state_;
-    const double dt = def_.time.dt;
-    for (std::size_t a = 0; a < fluid_.size(); ++a) {
-      const std::uint32_t i = fluid_[a];
-      p.position[i] += eps * dt * Vec2(x[4 * a], x[4 * a + 1]);
-      p.velocity[i] += eps * Vec2(x[4 * a + 2], x[4 * a + 3]);
-    }
-    Simulation sim(def_, std::move(p), rho_ref_);
-    sim.step();
-    ++steps_;
-    const ParticleSet& s = sim.state();
-    Eigen::VectorXd out(dimension());
-    for (std::size_t a = 0; a < fluid_.size(); ++a) {
-      const std::uint32_t i = fluid_[a];
-      out[4 * a] = s.position[i].x() / dt;
-      out[4 * a + 1] = s.position[i].y() / dt;
-      out[4 * a + 2] = s.velocity[i].x();
-      out[4 * a + 3] = s.velocity[i].y();
-    }
-    return out;
-  }
-  /// J x by a forward difference: (next(eps x) - next(0)) / eps.
-  Eigen::VectorXd jacobianTimes(const Eigen::VectorXd& x, double eps) {
-    // Positions / dt are large numbers (r / dt): subtracting them loses digits, which is
-    // why eps is not taken smaller than 1e-8 m/s per component by default.
-    return (next(x, eps) - base_next_) / eps;
-  }
-
-private:
-  const CaseDefinition& def_;
-  const ParticleSet& state_;
-  double rho_ref_;
-  std::vector<std::uint32_t> fluid_;
-  Eigen::VectorXd base_next_;
-  int steps_ = 0;
-};
-
-struct SpectraStepOp {
-  using Scalar = double;
-  StepMap& map;
-  double eps; // the perturbation's norm: size per component times sqrt(dimension)
-  Eigen::Index rows() const { return map.dimension(); }
-  Eigen::Index cols() const { return rows(); }
-  void perform_op(const double* x_in, double* y_out) const {
-    const Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
-    Eigen::Map<Eigen::VectorXd>(y_out, rows()) = map.jacobianTimes(x, eps);
-  }
-};
-
-} // namespace
-
-StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& state,
-                                double reference_density, int nev, double size) {
-  StepMap map(def, state, reference_density);
-  if (map.dimension() == 0)
-    throw std::runtime_error("step map probe: the case has no fluid particle");
-  const double eps = size * std::sqrt(static_cast<double>(map.dimension()));
-  SpectraStepOp op{map, eps};
-  const Eigen::Index ncv = std::min<Eigen::Index>(map.dimension(), std::max(4 * nev + 1, 30));
-  Spectra::GenEigsSolver<SpectraStepOp> eigs(op, nev, ncv);
-  eigs.init();
-  // Each product is a full step: a loose tolerance, since the leading modulus is what is
-  // read (to 4-5 digits) and the finite differences carry ~1e-6 relative noise.
-  eigs.compute(Spectra::SortRule::LargestMagn, 200, 1e-6);
-  const Eigen::VectorXcd values = eigs.eigenvalues();
-  const Eigen::MatrixXcd vectors = eigs.eigenvectors();
-  StepMapSpectrum out;
-  for (Eigen::Index k = 0; k < values.size(); ++k) {
-    StepMapMode m;
-    m.lambda = values[k];
-    for (std::size_t a = 0; a < map.fluid().size(); ++a) {
-      m.position_share.push_back(std::norm(vectors(4 * a, k)) + std::norm(vectors(4 * a + 1, k)));
-      m.velocity_share.push_back(std::norm(vectors(4 * a + 2, k)) +
-                                 std::norm(vectors(4 * a + 3, k)));
-    }
-    out.modes.push_back(std::move(m));
-  }
-  std::sort(out.modes.begin(), out.modes.end(), [](const StepMapMode& a, const StepMapMode& b) {
-    return std::abs(a.lambda) > std::abs(b.lambda);
-  });
-  out.steps_taken = map.stepsTaken();
-  return out;
-}
-
-SurfaceStiffness surfaceStiffness(const CaseDefinition& def, const ParticleSet& state,
-                                  double reference_density, double wall_margin, double size) {
-  SurfaceStiffness out;
-  const double margin2 = (wall_margin * def.dx) * (wall_margin * def.dx);
+/// The fluid particles (surface ones only with `surface_only`) farther than `margin`
+/// spacings from every non-fluid particle.
+std::vector<std::uint32_t> awayFromWalls(const ParticleSet& state, double margin, double dx,
+                                         bool surface_only) {
+  const double margin2 = (margin * dx) * (margin * dx);
+  std::vector<std::uint32_t> out;
   for (std::size_t i = 0; i < state.size(); ++i) {
-    if (state.kind[i] != Kind::Fluid || !state.free_surface[i])
+    if (state.kind[i] != Kind::Fluid || (surface_only && !state.free_surface[i]))
       continue;
     bool by_wall = false;
     for (std::size_t j = 0; j < state.size() && !by_wall; ++j)
       by_wall = state.kind[j] != Kind::Fluid &&
                 (state.position[j] - state.position[i]).squaredNorm() < margin2;
     if (!by_wall)
-      out.particles.push_back(static_cast<std::uint32_t>(i));
+      out.push_back(static_cast<std::uint32_t>(i));
   }
+  return out;
+}
+
+/// The listed particles' state after one full step from `state`, 4 per particle: position /
+/// dt (x, y) and velocity (x, y).
+Eigen::VectorXd stepped(const CaseDefinition& def, ParticleSet state, double reference_density,
+                        const std::vector<std::uint32_t>& listed) {
+  Simulation sim(def, std::move(state), reference_density);
+  sim.step();
+  const ParticleSet& s = sim.state();
+  Eigen::VectorXd out(4 * static_cast<Eigen::Index>(listed.size()));
+  for (std::size_t a = 0; a < listed.size(); ++a) {
+    const auto k = static_cast<Eigen::Index>(4 * a);
+    out.segment<4>(k) << s.position[listed[a]] / def.time.dt, s.velocity[listed[a]];
+  }
+  return out;
+}
+
+} // namespace
+
+StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& state,
+                                double reference_density, int nev, double wall_margin,
+                                double size) {
+  const std::vector<std::uint32_t> listed =
+      awayFromWalls(state, def.tank ? wall_margin : 0.0, def.dx, false);
+  if (listed.empty())
+    throw std::runtime_error("step map probe: no fluid particle away from the walls");
+  const auto n = 4 * static_cast<Eigen::Index>(listed.size());
+  const double dt = def.time.dt;
+  // Jacobian column by column: positions / dt differ by `size` (position by size dt), or a
+  // velocity by `size`. Positions / dt are large (r / dt), so the difference keeps about
+  // 1e-6 of relative accuracy at size 1e-8: enough for growth rates of 1e-4 per step.
+  const Eigen::VectorXd base = stepped(def, state, reference_density, listed);
+  Eigen::MatrixXd J(n, n);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    ParticleSet p = state;
+    const std::uint32_t i = listed[static_cast<std::size_t>(c / 4)];
+    const int component = static_cast<int>(c % 4);
+    if (component < 2)
+      p.position[i][component] += size * dt;
+    else
+      p.velocity[i][component - 2] += size;
+    J.col(c) = (stepped(def, std::move(p), reference_density, listed) - base) / size;
+  }
+  StepMapSpectrum out;
+  out.steps_taken = static_cast<int>(n + 1);
+  out.particles = listed.size();
+  const bool vectors = n <= 2400;
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(J, vectors);
+  if (eig.info() != Eigen::Success)
+    throw std::runtime_error("step map probe: the eigen-decomposition failed");
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    order[static_cast<std::size_t>(k)] = k;
+    out.above_one += std::abs(eig.eigenvalues()[k]) > 1.0 + 1e-6;
+  }
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return std::abs(eig.eigenvalues()[a]) > std::abs(eig.eigenvalues()[b]);
+  });
+  std::vector<std::int64_t> slot(state.size(), -1); // fluid index of each particle
+  std::size_t fluid = 0;
+  for (std::size_t i = 0; i < state.size(); ++i)
+    if (state.kind[i] == Kind::Fluid)
+      slot[i] = static_cast<std::int64_t>(fluid++);
+  for (int m = 0; m < nev && m < n; ++m) {
+    StepMapMode mode;
+    const Eigen::Index k = order[static_cast<std::size_t>(m)];
+    mode.lambda = eig.eigenvalues()[k];
+    if (vectors) {
+      mode.position_share.assign(fluid, 0.0);
+      mode.velocity_share.assign(fluid, 0.0);
+      const Eigen::VectorXcd v = eig.eigenvectors().col(k);
+      for (std::size_t a = 0; a < listed.size(); ++a) {
+        const auto f = static_cast<std::size_t>(slot[listed[a]]);
+        const auto r = static_cast<Eigen::Index>(4 * a);
+        mode.position_share[f] = std::norm(v[r]) + std::norm(v[r + 1]);
+        mode.velocity_share[f] = std::norm(v[r + 2]) + std::norm(v[r + 3]);
+      }
+    }
+    out.modes.push_back(std::move(mode));
+  }
+  return out;
+}
+
+SurfaceStiffness surfaceStiffness(const CaseDefinition& def, const ParticleSet& state,
+                                  double reference_density, double wall_margin, double size) {
+  SurfaceStiffness out;
+  out.particles = awayFromWalls(state, def.tank ? wall_margin : 0.0, def.dx, true);
   std::sort(out.particles.begin(), out.particles.end(), [&](std::uint32_t a, std::uint32_t b) {
     return state.position[a].x() < state.position[b].x();
   });

@@ -1,5 +1,6 @@
 // The full time step as a map of the state, (r, v) -> (r, v), linearised at one state by
-// finite differences, for `isph2 analyse --step-modes` (docs/projection_stability.md).
+// finite differences, for `isph2 analyse --step-modes` and `--surface-stiffness`
+// (docs/projection_stability.md).
 // The frozen projection (projection_probe.hpp) holds the positions fixed; this map keeps
 // what it leaves out: a position change alters the gradient and divergence stencils, the
 // surface flags' geometry and the pressure, and the positions follow the new velocities.
@@ -27,14 +28,22 @@ struct StepMapMode {
 struct StepMapSpectrum {
   std::vector<StepMapMode> modes; ///< largest |lambda| first
   int steps_taken = 0;            ///< full steps the finite differences cost
+  std::size_t particles = 0;      ///< fluid particles in the Jacobian
+  std::size_t above_one = 0;      ///< eigenvalues with |lambda| > 1 + 1e-6
 };
 
-/// The `nev` eigenvalues of largest modulus of the linearised step map at `state` (Arnoldi,
-/// Spectra), each column a finite difference of one full step with `size` per component
-/// (positions as positions / dt, so both halves are velocities). Use a direct PPE solver
-/// (solver.type = "cholmod"): an iterative solver's tolerance is noise at this size.
+/// The `nev` eigenvalues of largest modulus of the full step linearised at `state`: the dense
+/// Jacobian of one step on the fluid particles farther than `wall_margin` spacings from every
+/// wall particle (all fluid particles when the case has no walls), 4 columns per particle
+/// (position x, y as position / dt, velocity x, y), each a finite difference of one full step
+/// with `size` [m/s] per component. The particles near walls are left out because the wall
+/// guard's on/off threshold sits exactly at one spacing, where lattice fluid at rest is: the
+/// step is not differentiable there. Use a direct PPE solver (solver.type = "umfpack", or
+/// "cholmod" for the composite PPE): an iterative solver's tolerance is noise at this size.
+/// Eigenvectors are computed up to 2,400 unknowns (600 particles); above, only eigenvalues.
 StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& state,
-                                double reference_density, int nev, double size = 1e-8);
+                                double reference_density, int nev, double wall_margin = 2.0,
+                                double size = 1e-8);
 
 /// How the free surface pulls back when it is displaced: column c is the vertical
 /// acceleration of every listed surface particle after one full step, per metre of vertical

@@ -43,3 +43,23 @@ TEST_CASE("surface stiffness: the paper's projection pulls every displaced surfa
   // probe must see it; the fix of issue 15 is to bring this below 0 as well.
   CHECK(largestSurfaceStiffness(d) > 10.0);
 }
+
+TEST_CASE("step map: the paper's full step is neutral on a coarse lattice tank at rest and "
+          "amplifies on disordered particles",
+          "[projection]") {
+  CaseDefinition d = test::hydrostaticTankCase(0.025, 0.5, 0.3);
+  d.scheme.solver.kind = LinearSolverKind::Umfpack;
+  auto leading = [](const CaseDefinition& c) {
+    Simulation sim(c, buildParticles(c));
+    sim.step();
+    sim.step();
+    const StepMapSpectrum s = stepMapSpectrum(c, sim.state(), sim.referenceDensity(), 1);
+    REQUIRE(s.modes.size() == 1);
+    return std::abs(s.modes[0].lambda);
+  };
+  // Measured at this resolution: 1.000118 on the lattice (the neutral position drift and
+  // the surface's slow waves), 1.0096 with disorder 0.25 dx.
+  CHECK(leading(d) < 1.001);
+  d.initial.disorder = 0.25;
+  CHECK(leading(d) > 1.005);
+}
