@@ -215,6 +215,10 @@ void printStepMap(const CaseDefinition& def, Simulation& sim, const ProjectionPr
                 100 * in_positions / total, 100 * loc.surface, 100 * loc.det_band,
                 100 * loc.near_wall, 100 * loc.interior, loc.peak, s.position[loc.peak].x(),
                 s.position[loc.peak].y(), s.free_surface[loc.peak] ? " (surface)" : "");
+    std::printf("    at its largest particle: dr/dt (%.3f%+.3fi, %.3f%+.3fi), dv (%.3f%+.3fi, "
+                "%.3f%+.3fi)\n",
+                m.peak[0].real(), m.peak[0].imag(), m.peak[1].real(), m.peak[1].imag(),
+                m.peak[2].real(), m.peak[2].imag(), m.peak[3].real(), m.peak[3].imag());
   }
 }
 

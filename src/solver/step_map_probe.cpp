@@ -100,6 +100,11 @@ StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& st
       mode.position_share.assign(fluid, 0.0);
       mode.velocity_share.assign(fluid, 0.0);
       const Eigen::VectorXcd v = eig.eigenvectors().col(k);
+      Eigen::Index top = 0;
+      v.cwiseAbs().maxCoeff(&top);
+      const Eigen::Index first = 4 * (top / 4);
+      for (int c = 0; c < 4; ++c)
+        mode.peak[static_cast<std::size_t>(c)] = v[first + c] / v[top];
       for (std::size_t a = 0; a < listed.size(); ++a) {
         const auto f = static_cast<std::size_t>(slot[listed[a]]);
         const auto r = static_cast<Eigen::Index>(4 * a);

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <complex>
 #include <cstdint>
 #include <vector>
@@ -23,6 +24,9 @@ struct StepMapMode {
   /// Per fluid particle (in ParticleSet order): the mode's squared modulus in positions / dt
   /// and in velocities.
   std::vector<double> position_share, velocity_share;
+  /// The mode at its largest particle: position / dt (x, y), velocity (x, y), scaled so the
+  /// largest of the four is 1.
+  std::array<std::complex<double>, 4> peak{};
 };
 
 struct StepMapSpectrum {
