@@ -5,9 +5,12 @@ alternatives, one row each: spectral radius of the velocity map v* -> v^{n+1}, w
 leading mode lives, the divergence it leaves, and how much it changes a uniform flow and a
 rigid rotation (both must pass unchanged where there are no walls).
 
-    /usr/bin/python3 bench/projection_stability.py [--quick] [--out FILE.md]
+    /usr/bin/python3 bench/projection_stability.py [--quick | --step] [--out FILE.md]
 
---quick: the coarse configurations only (a few minutes). Build first (scripts/build.sh).
+--quick: the coarse configurations only (a few minutes). --step: instead, the full step
+linearised and the surface's restoring matrix (`isph2 analyse --step-modes --surface-stiffness`)
+on the 2.5 cm still-water tank, lattice and disordered, for each variant (two minutes).
+Build first (scripts/build.sh).
 """
 import argparse
 import os
@@ -75,13 +78,80 @@ def analyse(case, extra, at, variant):
     return row
 
 
+# The full-step table: direct solvers (finite differences of 1e-8), the 2.5 cm tank.
+STEP_VARIANTS = {
+    "paper (I-SPH(2))": ["--set", "solver.type=umfpack"],
+    "paper + shifting": ["--set", "solver.type=umfpack", "--set", "scheme.shifting.enabled=true"],
+    "paper, alpha 0.01": ["--set", "solver.type=umfpack", "--set", "scheme.alpha=0.01"],
+    "paper, alpha 0.1": ["--set", "solver.type=umfpack", "--set", "scheme.alpha=0.1"],
+    "paper, alpha 0.1, near_surface_det 0.99": ["--set", "solver.type=umfpack", "--set",
+                                                "scheme.alpha=0.1", "--set",
+                                                "scheme.near_surface_det=0.99"],
+    "adjoint divergence": ["--set", "solver.type=umfpack", "--set", "scheme.divergence=adjoint"],
+    "composite, corrected kernel": VARIANTS["composite, corrected kernel"],
+    "composite, compatible kernel": VARIANTS["composite, compatible kernel"],
+    "conventional": ["--set", "solver.type=umfpack", "--scheme", "conventional"],
+}
+STEP_CONFIGS = [
+    ("tank 2.5 cm, lattice", ["--set", "resolution.dx=0.025"]),
+    ("tank 2.5 cm, disorder 0.25 dx", ["--set", "resolution.dx=0.025", "--set",
+                                       "initial.disorder=0.25"]),
+]
+
+
+def step_row(extra, variant):
+    cmd = [ISPH2, "analyse", os.path.join(ROOT, "cases/hydrostatic.toml"), "--at", "0.002",
+           "--modes", "1", "--step-modes", "1", "--surface-stiffness"] + extra + variant
+    env = dict(os.environ, OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "passive"))
+    start = time.time()
+    run = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    out = run.stdout + run.stderr
+    row = {"seconds": time.time() - start}
+    if run.returncode != 0:
+        row["error"] = out.strip().splitlines()[-1] if out.strip() else "exit %d" % run.returncode
+        return row
+    row["radius"] = float(re.search(r"spectral radius ([0-9.]+)", out).group(1))
+    m = re.search(r"full step .*?\n  mode 1: .*?\|lambda\| = ([0-9.]+)\); .*?surface (\d+) %.*?"
+                  r"interior (\d+) %", out, re.S)
+    row["step"], row["where"] = float(m.group(1)), "surface %s, interior %s %%" % m.group(2, 3)
+    m = re.search(r"largest real part first: (-?[0-9.]+(?:e[-+]?[0-9]+)?)", out)
+    row["stiffness"] = float(m.group(1)) if m else float("nan")
+    return row
+
+
+def step_table():
+    lines = ["| configuration | projection | full step, largest abs(lambda) | its mode | "
+             "surface stiffness, largest [1/s^2] | frozen P radius | s |",
+             "|---|---|---|---|---|---|---|"]
+    for label, extra in STEP_CONFIGS:
+        for name, variant in STEP_VARIANTS.items():
+            r = step_row(extra, variant)
+            if "error" in r:
+                line = "| %s | %s | %s | | | | %.0f |" % (label, name, r["error"], r["seconds"])
+            else:
+                line = "| %s | %s | %.6f | %s | %.4g | %.6f | %.0f |" % (
+                    label, name, r["step"], r["where"], r["stiffness"], r["radius"],
+                    r["seconds"])
+            print(line, flush=True)
+            lines.append(line)
+    return lines
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="coarse configurations only")
+    parser.add_argument("--step", action="store_true",
+                        help="the full-step and surface-stiffness table instead")
     parser.add_argument("--out", help="write the Markdown table to this file")
     args = parser.parse_args()
     if not os.path.exists(ISPH2):
         sys.exit("projection_stability.py: %s not found: build first (sh scripts/build.sh)" % ISPH2)
+    if args.step:
+        lines = step_table()
+        if args.out:
+            with open(args.out, "w") as f:
+                f.write("\n".join(lines) + "\n")
+        return
     lines = ["| configuration | projection | spectral radius | leading mode | divergence left | "
              "uniform flow changed | rotation changed | s |", "|---|---|---|---|---|---|---|---|"]
     for label, case, extra, at in (QUICK if args.quick else FULL):
