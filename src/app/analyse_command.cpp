@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -171,6 +172,21 @@ void printSpectrum(const ProjectionProbe& probe, const AnalyseOptions& options) 
     printMode(probe, k, r.leading[k], r.modes[k]);
 }
 
+/// A line on stderr every 10 s while a probe takes its columns (one full step each).
+ProbeProgress columnProgress(const char* what) {
+  const auto start = std::chrono::steady_clock::now();
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
+  return [what, start, last](std::size_t done, std::size_t total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::seconds(10) && done < total)
+      return;
+    *last = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    std::fprintf(stderr, "isph2 analyse: %s: column %zu / %zu, %.0f s, about %.0f s left\n", what,
+                 done, total, elapsed, elapsed * static_cast<double>(total - done) / done);
+  };
+}
+
 /// Finite differences of 1e-8 need the PPE solved exactly: say so when it is not.
 void warnIfIterative(const CaseDefinition& def, const char* what) {
   const LinearSolverKind k = def.scheme.solver.kind;
@@ -187,7 +203,8 @@ void warnIfIterative(const CaseDefinition& def, const char* what) {
 void printStepMap(const CaseDefinition& def, Simulation& sim, const ProjectionProbe& probe,
                   int modes) {
   warnIfIterative(def, "--step-modes");
-  const StepMapSpectrum r = stepMapSpectrum(def, sim.state(), sim.referenceDensity(), modes);
+  const StepMapSpectrum r = stepMapSpectrum(def, sim.state(), sim.referenceDensity(), modes, 2.0,
+                                            1e-8, columnProgress("--step-modes"));
   std::printf("full step (r, v) -> (r, v) linearised on %zu fluid particles%s (%d steps of "
               "finite differences): %zu eigenvalues with |lambda| > 1 + 1e-6\n",
               r.particles, def.tank ? " away from the walls" : "", r.steps_taken, r.above_one);
@@ -226,7 +243,8 @@ void printStepMap(const CaseDefinition& def, Simulation& sim, const ProjectionPr
 /// positive first (a positive one grows), and the zig-zag shape's Rayleigh quotient.
 void printSurfaceStiffness(const CaseDefinition& def, const Simulation& sim) {
   warnIfIterative(def, "--surface-stiffness");
-  const SurfaceStiffness s = surfaceStiffness(def, sim.state(), sim.referenceDensity());
+  const SurfaceStiffness s = surfaceStiffness(def, sim.state(), sim.referenceDensity(), 2.0, 1e-8,
+                                              columnProgress("--surface-stiffness"));
   const auto n = s.accel_per_metre.rows();
   if (n == 0) {
     std::printf("surface stiffness: no surface particle away from the walls\n");

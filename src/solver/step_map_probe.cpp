@@ -50,7 +50,7 @@ Eigen::VectorXd stepped(const CaseDefinition& def, ParticleSet state, double ref
 
 StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& state,
                                 double reference_density, int nev, double wall_margin,
-                                double size) {
+                                double size, const ProbeProgress& progress) {
   const std::vector<std::uint32_t> listed =
       awayFromWalls(state, def.tank ? wall_margin : 0.0, def.dx, false);
   if (listed.empty())
@@ -71,6 +71,8 @@ StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& st
     else
       p.velocity[i][component - 2] += size;
     J.col(c) = (stepped(def, std::move(p), reference_density, listed) - base) / size;
+    if (progress)
+      progress(static_cast<std::size_t>(c + 1), static_cast<std::size_t>(n));
   }
   StepMapSpectrum out;
   out.steps_taken = static_cast<int>(n + 1);
@@ -118,7 +120,8 @@ StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& st
 }
 
 SurfaceStiffness surfaceStiffness(const CaseDefinition& def, const ParticleSet& state,
-                                  double reference_density, double wall_margin, double size) {
+                                  double reference_density, double wall_margin, double size,
+                                  const ProbeProgress& progress) {
   SurfaceStiffness out;
   out.particles = awayFromWalls(state, def.tank ? wall_margin : 0.0, def.dx, true);
   std::sort(out.particles.begin(), out.particles.end(), [&](std::uint32_t a, std::uint32_t b) {
@@ -139,8 +142,11 @@ SurfaceStiffness surfaceStiffness(const CaseDefinition& def, const ParticleSet& 
   };
   const Eigen::VectorXd base = stepFrom(-1);
   out.accel_per_metre.resize(n, n);
-  for (Eigen::Index c = 0; c < n; ++c)
+  for (Eigen::Index c = 0; c < n; ++c) {
     out.accel_per_metre.col(c) = (stepFrom(c) - base) / (size * dt);
+    if (progress)
+      progress(static_cast<std::size_t>(c + 1), static_cast<std::size_t>(n));
+  }
   return out;
 }
 

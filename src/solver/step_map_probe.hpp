@@ -15,6 +15,7 @@
 #include <array>
 #include <complex>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace isph2 {
@@ -45,9 +46,11 @@ struct StepMapSpectrum {
 /// step is not differentiable there. Use a direct PPE solver (solver.type = "umfpack", or
 /// "cholmod" for the composite PPE): an iterative solver's tolerance is noise at this size.
 /// Eigenvectors are computed up to 2,400 unknowns (600 particles); above, only eigenvalues.
+/// `progress` (optional) is called after each column with (columns done, columns in all).
+using ProbeProgress = std::function<void(std::size_t, std::size_t)>;
 StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& state,
                                 double reference_density, int nev, double wall_margin = 2.0,
-                                double size = 1e-8);
+                                double size = 1e-8, const ProbeProgress& progress = {});
 
 /// How the free surface pulls back when it is displaced: column c is the vertical
 /// acceleration of every listed surface particle after one full step, per metre of vertical
@@ -63,6 +66,6 @@ struct SurfaceStiffness {
 };
 SurfaceStiffness surfaceStiffness(const CaseDefinition& def, const ParticleSet& state,
                                   double reference_density, double wall_margin = 2.0,
-                                  double size = 1e-8);
+                                  double size = 1e-8, const ProbeProgress& progress = {});
 
 } // namespace isph2
