@@ -6,6 +6,7 @@ add_executable(isph2
   run_command.cpp
   info_command.cpp
   analyse_command.cpp
+  analyse_growth.cpp
   progress.cpp
   run_outputs.cpp
   restart.cpp

@@ -17,14 +17,17 @@ namespace {
 std::vector<std::uint32_t> awayFromWalls(const ParticleSet& state, double margin, double dx,
                                          bool surface_only) {
   const double margin2 = (margin * dx) * (margin * dx);
+  std::vector<Vec2> walls;
+  for (std::size_t j = 0; j < state.size(); ++j)
+    if (state.kind[j] != Kind::Fluid && margin > 0.0)
+      walls.push_back(state.position[j]);
   std::vector<std::uint32_t> out;
   for (std::size_t i = 0; i < state.size(); ++i) {
     if (state.kind[i] != Kind::Fluid || (surface_only && !state.free_surface[i]))
       continue;
-    bool by_wall = false;
-    for (std::size_t j = 0; j < state.size() && !by_wall; ++j)
-      by_wall = state.kind[j] != Kind::Fluid &&
-                (state.position[j] - state.position[i]).squaredNorm() < margin2;
+    const bool by_wall = std::any_of(walls.begin(), walls.end(), [&](const Vec2& w) {
+      return (w - state.position[i]).squaredNorm() < margin2;
+    });
     if (!by_wall)
       out.push_back(static_cast<std::uint32_t>(i));
   }
@@ -49,8 +52,8 @@ Eigen::VectorXd stepped(const CaseDefinition& def, ParticleSet state, double ref
 } // namespace
 
 StepMapSpectrum stepMapSpectrum(const CaseDefinition& def, const ParticleSet& state,
-                                double reference_density, int nev, double wall_margin,
-                                double size, const ProbeProgress& progress) {
+                                double reference_density, int nev, double wall_margin, double size,
+                                const ProbeProgress& progress) {
   const std::vector<std::uint32_t> listed =
       awayFromWalls(state, def.tank ? wall_margin : 0.0, def.dx, false);
   if (listed.empty())

@@ -23,7 +23,8 @@ double largestSurfaceStiffness(CaseDefinition d) {
     sim.step();
   const SurfaceStiffness s = surfaceStiffness(d, sim.state(), sim.referenceDensity());
   REQUIRE(s.particles.size() >= 10);
-  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(s.accel_per_metre).eigenvalues();
+  const Eigen::VectorXcd lambda =
+      Eigen::EigenSolver<Eigen::MatrixXd>(s.accel_per_metre).eigenvalues();
   return lambda.real().maxCoeff();
 }
 
