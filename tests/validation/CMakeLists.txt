@@ -15,6 +15,19 @@ foreach(scheme isph2 conventional)
            COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/taylor_green.toml
                    ${out}/tg_${scheme} taylor_green --scheme ${scheme})
 endforeach()
+# Issue 15's acceptance for disordered still water (disorder 0.25 dx, to t = 10 s, without and
+# with shifting): total energy never above its first value (1e-5), kinetic energy never above
+# twice its first-0.2 s peak, no particle leaving. Both FAIL with today's projection (a
+# particle leaves at t = 0.575 / 0.829 s; docs/projection_stability.md): the target the fix
+# of the projection must meet, not a regression check.
+foreach(shifting false true)
+  add_test(NAME validation_still_water_disordered_shifting_${shifting}
+           COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/hydrostatic.toml
+                   ${out}/still_water_shifting_${shifting} still_water --until 10
+                   --set initial.disorder=0.25 --set scheme.shifting.enabled=${shifting})
+  set_tests_properties(validation_still_water_disordered_shifting_${shifting}
+                       PROPERTIES LABELS validation TIMEOUT 7200)
+endforeach()
 # The paper's rotating square at dx = 5 mm to t = 3 s with the settings that get there (dt
 # 1e-3 s and shifting, the case file's header; about 10 min on 2 threads): kinetic energy
 # within 1 % and at most 2 % of the particles detached from the surface at any step.

@@ -16,6 +16,11 @@ KIND:
                  the fluid particles at every step: a square whose rows peel off keeps its
                  kinetic energy (the peeled rows fly on at p = 0), so energy alone proves
                  nothing
+  still_water    disordered still water (issue 15's acceptance): from diagnostics.csv, the
+                 total energy never above its first value by more than 1e-5 of it, and the
+                 kinetic energy never above twice its largest value of the first 0.2 s (the
+                 disordered surface's short waves may slosh and decay, never grow); the water
+                 line is not checked here
 The run itself must finish (exit code 0). Prints its figures; exit code 1 on a miss.
 """
 import argparse
@@ -90,13 +95,28 @@ def check_rotating_square(rows, diagnostics, particles, ke_tolerance, detached_f
     return drift <= ke_tolerance and share <= detached_fraction
 
 
+def check_still_water(diagnostics):
+    te0 = diagnostics[0]["total_energy"]
+    worst_te = max(diagnostics, key=lambda r: r["total_energy"])
+    early = [r["kinetic_energy"] for r in diagnostics if r["time"] <= 0.2]
+    peak = max(early) if early else diagnostics[0]["kinetic_energy"]
+    worst_ke = max(diagnostics, key=lambda r: r["kinetic_energy"])
+    rise = (worst_te["total_energy"] - te0) / abs(te0)
+    last = diagnostics[-1]
+    print(f"t = {last['time']:.3f} s: total energy at most {worst_te['total_energy']:.6f} J/m "
+          f"(t = {worst_te['time']:.3f} s; first {te0:.6f}, rise {rise:.2e}, limit 1e-5); "
+          f"kinetic energy at most {worst_ke['kinetic_energy']:.4g} J/m (t = "
+          f"{worst_ke['time']:.3f} s) against twice the first 0.2 s peak {2 * peak:.4g}")
+    return rise <= 1e-5 and worst_ke["kinetic_energy"] <= 2 * peak
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("isph2")
     p.add_argument("case")
     p.add_argument("out")
     p.add_argument("kind", choices=["hydrostatic", "martin_moyce", "taylor_green",
-                                    "rotating_square"])
+                                    "rotating_square", "still_water"])
     p.add_argument("--scheme", default="isph2")
     p.add_argument("--set", action="append", default=[])
     p.add_argument("--until", help="simulated end time (isph2 run --until)")
@@ -114,7 +134,9 @@ def main():
     print(" ".join(cmd), flush=True)
     run = subprocess.run(cmd)
     rows = read_csv(os.path.join(a.out, "observables.csv"))
-    if a.kind == "hydrostatic":
+    if a.kind == "still_water":
+        ok = check_still_water(read_csv(os.path.join(a.out, "diagnostics.csv")))
+    elif a.kind == "hydrostatic":
         ok = check_hydrostatic(rows)
     elif a.kind == "martin_moyce":
         ok = check_martin_moyce(rows, a.reference)
