@@ -18,8 +18,9 @@ endforeach()
 # Issue 15's acceptance for disordered still water (disorder 0.25 dx, to t = 10 s, without and
 # with shifting): total energy never above its first value (1e-5), kinetic energy never above
 # twice its first-0.2 s peak, no particle leaving. Both FAIL with today's projection (a
-# particle leaves at t = 0.523 / 0.829 s, measured 2026-12-18; docs/projection_stability.md): the target the fix
-# of the projection must meet, not a regression check.
+# particle leaves at t = 0.523 / 0.829 s, measured 2026-12-18;
+# docs/projection_stability.md): the target the fix of the projection must meet, not a
+# regression check.
 foreach(shifting false true)
   add_test(NAME validation_still_water_disordered_shifting_${shifting}
            COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/hydrostatic.toml
