@@ -4,6 +4,7 @@
 
 #include "cases/case_loader.hpp"
 #include "cases/scene_builder.hpp"
+#include "settings/scheme_settings.hpp"
 #include "solver/simulation.hpp"
 
 #include <vtkInformation.h>
@@ -42,6 +43,25 @@ TEST_CASE("step: defaults", "[vtk][step]") {
   CHECK(std::string(st->GetSurfaceMethodAsString()) == "marrone+det");
   st->SetLinearSolver(2);
   CHECK(std::string(st->GetLinearSolverAsString()) == "umfpack");
+}
+
+TEST_CASE("step: every scheme part the case files know is selectable, in the core's order",
+          "[vtk][step]") {
+  vtkNew<vtkISPH2Step> st;
+  for (int v = 0; v <= 2; ++v) {
+    st->SetPpeLaplacian(v);
+    CHECK(st->GetPpeLaplacianAsString() == isph2::name(static_cast<isph2::PpeLaplacian>(v)));
+  }
+  for (int v = 0; v <= 7; ++v) {
+    st->SetDivergence(v);
+    CHECK(st->GetDivergenceAsString() == isph2::name(static_cast<isph2::DivergenceForm>(v)));
+  }
+  for (int v = 0; v <= 3; ++v) {
+    st->SetGradientKernel(v);
+    CHECK(st->GetGradientKernelAsString() == isph2::name(static_cast<isph2::GradientKernel>(v)));
+  }
+  st->SetGradientKernel(99); // clamped to the last one, not past the names
+  CHECK(std::string(st->GetGradientKernelAsString()) == "compatible");
 }
 
 TEST_CASE("step: stepping to t1 then t2 equals stepping straight to t2, bit for bit",

@@ -62,9 +62,9 @@ std::vector<std::string> Names(int count, std::string (*nameOf)(E))
 const std::vector<std::string>& PartNames(int part)
 {
   static const std::array<std::vector<std::string>, PART_COUNT> names = {
-    Names<isph2::PpeLaplacian>(2, isph2::name), Names<isph2::DivergenceForm>(3, isph2::name),
+    Names<isph2::PpeLaplacian>(3, isph2::name), Names<isph2::DivergenceForm>(8, isph2::name),
     Names<isph2::PressureGradientForm>(2, isph2::name),
-    Names<isph2::GradientKernel>(3, isph2::name), Names<isph2::ViscousLaplacian>(2, isph2::name),
+    Names<isph2::GradientKernel>(4, isph2::name), Names<isph2::ViscousLaplacian>(2, isph2::name),
     Names<isph2::SurfaceMethod>(4, isph2::surfaceMethodName),
     Names<isph2::LinearSolverKind>(7, isph2::name), { "off", "on" }
   };

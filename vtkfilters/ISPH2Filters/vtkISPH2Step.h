@@ -86,16 +86,17 @@ public:
   ///@}
 
   ///@{
-  /// PPE Laplacian: -1 case, 0 sph2, 1 morris (scheme.ppe_laplacian). Default -1.
-  vtkSetClampMacro(PpeLaplacian, int, FROM_CASE, 1);
+  /// PPE Laplacian: -1 case, 0 sph2, 1 morris, 2 composite (scheme.ppe_laplacian). Default -1.
+  vtkSetClampMacro(PpeLaplacian, int, FROM_CASE, 2);
   vtkGetMacro(PpeLaplacian, int);
   const char* GetPpeLaplacianAsString();
   ///@}
 
   ///@{
-  /// Divergence of v* in the PPE source: -1 case, 0 standard, 1 corrected, 2 near_surface
+  /// Divergence of v* in the PPE source: -1 case, 0 standard, 1 corrected, 2 near_surface,
+  /// 3 adjoint, 4 adjoint_difference, 5 adjoint_consistent, 6 adjoint_interior, 7 compatible
   /// (scheme.divergence). Default -1.
-  vtkSetClampMacro(Divergence, int, FROM_CASE, 2);
+  vtkSetClampMacro(Divergence, int, FROM_CASE, 7);
   vtkGetMacro(Divergence, int);
   const char* GetDivergenceAsString();
   ///@}
@@ -109,9 +110,9 @@ public:
   ///@}
 
   ///@{
-  /// Kernel gradient of the difference form: -1 case, 0 standard, 1 corrected, 2 sph2
-  /// (scheme.gradient_kernel). Default -1.
-  vtkSetClampMacro(GradientKernel, int, FROM_CASE, 2);
+  /// Kernel gradient of the difference form: -1 case, 0 standard, 1 corrected, 2 sph2,
+  /// 3 compatible (scheme.gradient_kernel). Default -1.
+  vtkSetClampMacro(GradientKernel, int, FROM_CASE, 3);
   vtkGetMacro(GradientKernel, int);
   const char* GetGradientKernelAsString();
   ///@}

@@ -123,8 +123,9 @@
           <Entry value="-1" text="case"/>
           <Entry value="0" text="sph2"/>
           <Entry value="1" text="morris"/>
+          <Entry value="2" text="composite"/>
         </EnumerationDomain>
-        <Documentation>Laplacian of the pressure Poisson equation (scheme.ppe_laplacian); case keeps the case's choice.</Documentation>
+        <Documentation>Laplacian of the pressure Poisson equation (scheme.ppe_laplacian); case keeps the case's choice. composite: the least-squares projection of docs/projection_stability.md (use the cholmod solver).</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="Divergence" label="Divergence" command="SetDivergence"
@@ -134,6 +135,11 @@
           <Entry value="0" text="standard"/>
           <Entry value="1" text="corrected"/>
           <Entry value="2" text="near_surface"/>
+          <Entry value="3" text="adjoint"/>
+          <Entry value="4" text="adjoint_difference"/>
+          <Entry value="5" text="adjoint_consistent"/>
+          <Entry value="6" text="adjoint_interior"/>
+          <Entry value="7" text="compatible"/>
         </EnumerationDomain>
         <Documentation>Divergence of v* in the PPE source (scheme.divergence); case keeps the case's choice.</Documentation>
       </IntVectorProperty>
@@ -155,6 +161,7 @@
           <Entry value="0" text="standard"/>
           <Entry value="1" text="corrected"/>
           <Entry value="2" text="sph2"/>
+          <Entry value="3" text="compatible"/>
         </EnumerationDomain>
         <Documentation>Kernel gradient of the difference form (scheme.gradient_kernel); case keeps the case's choice.</Documentation>
       </IntVectorProperty>
