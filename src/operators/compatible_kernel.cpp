@@ -115,8 +115,18 @@ bool solveCorrections(const Geometry& g, std::span<const Kind> kind,
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
   llt.cholmod().print = 0; // a singular system is an expected outcome here, not a warning
   llt.compute(N);
-  if (llt.info() != Eigen::Success)
-    return false;
+  if (llt.info() != Eigen::Success) {
+    // Where no particle is exempt from the sum rows (a periodic box: no surface, no wall),
+    // sum_k V_k (sum row of k) vanishes identically, so N is singular along those two
+    // directions while r has no part along them: a tiny shift makes it factorisable and
+    // leaves the solution; the constraint errors below say whether it was that case.
+    const double shift = 1e-12 * N.diagonal().cwiseAbs().maxCoeff();
+    Eigen::SparseMatrix<double> I(N.rows(), N.cols());
+    I.setIdentity();
+    llt.compute(N + shift * I);
+    if (llt.info() != Eigen::Success)
+      return false;
+  }
   const Eigen::VectorXd y = llt.solve(r);
   const Eigen::VectorXd d = Eigen::SparseMatrix<double>(CW.transpose()) * y;
   out.consistency_error = out.sum_error = 0.0;
@@ -137,7 +147,8 @@ bool solveCorrections(const Geometry& g, std::span<const Kind> kind,
     if (!free_surface[k])
       out.sum_error = std::max(out.sum_error, h * sum.norm());
   }
-  return true;
+  // A regularised solve of a system that had no solution leaves large errors: not met.
+  return out.consistency_error < 1e-6 && out.sum_error < 1e-6;
 }
 
 } // namespace

@@ -107,3 +107,38 @@ TEST_CASE("projection probe: the paper's projection amplifies on disordered part
   CHECK(q.rotation_change < 1e-9);
   CHECK(q.divergence_left < 0.01);
 }
+
+TEST_CASE("composite projection with the compatible kernel in a periodic box: the directions "
+          "with no Dirichlet or wall particle are regularised, and the Taylor-Green vortex runs",
+          "[projection]") {
+  CaseDefinition d;
+  d.name = "periodic compatible test";
+  d.dx = 0.1;
+  d.fluid.push_back({Vec2::Zero(), Vec2(1.0, 1.0)});
+  d.periodic = Periodicity{true, true, Vec2::Zero(), Vec2(1.0, 1.0)};
+  d.domain_lo = Vec2::Zero();
+  d.domain_hi = Vec2(1.0, 1.0);
+  d.scheme.surface.method = SurfaceMethod::None;
+  d.initial.velocity = InitialVelocity::TaylorGreen;
+  d.initial.pressure = InitialPressure::TaylorGreen;
+  d.initial.speed = 1.0;
+  d.initial.disorder = 0.25;
+  d.physics.kinematic_viscosity = 0.01;
+  d.time.dt = 2e-3;
+  useCompositeProjection(d);
+  Simulation sim(d, buildParticles(d));
+  // Before the regularisation: "the constraints cannot be met (singular system)" at step 1,
+  // and CHOLMOD failing on the composite matrix a few steps later.
+  double ke1 = 0.0, ke = 0.0;
+  for (int s = 0; s < 20; ++s) {
+    REQUIRE_NOTHROW(ke = sim.step().kinetic_energy);
+    if (s == 0)
+      ke1 = ke;
+  }
+  // Re 100: the exact kinetic energy decays as exp(-4 nu k^2 t), k = 2 pi, to 0.94 over these
+  // 19 steps; measured 0.81 on these 100 disordered particles (the composite's penalty and the
+  // coarse support dissipate more; at dx 0.02 the velocity error at t = 1 s is 0.66 % against
+  // the paper's projection's 0.26 %). The bounds say: kept, neither lost nor growing.
+  CHECK(ke / ke1 > 0.7);
+  CHECK(ke / ke1 < 1.0);
+}
