@@ -131,8 +131,9 @@ def main():
             counts = halo_counts(pts, rcb(pts, ranks), SUPPORT_OVER_DX * dx)
             owned = max(c[0] for c in counts)
             halo = max(c[1] for c in counts)
+            kb = bytes_per_step(halo, a.iterations) / 1e3
             lines.append(f"| {label} | {len(pts):,} | {ranks} | {owned:,} | {halo:,} | "
-                         f"{halo / owned:.3f} | {bytes_per_step(halo, a.iterations) / 1e3:.0f} kB |")
+                         f"{halo / owned:.3f} | {kb:.0f} kB |")
     lines += ["", "Measured on lattices (a unit square of fluid); for 10^8 the law halo = c "
               "sqrt(owned) fitted to them:", "",
               "| particles | ranks | owned per rank | halo per rank | halo / owned | step compute "
@@ -146,8 +147,9 @@ def main():
             halo = max(c[1] for c in counts)
             fit.append(halo / np.sqrt(owned))
             comp, comm = step_time(owned, halo, ranks, a.iterations, a.us)
-            lines.append(f"| {len(pts):.0e} | {ranks} | {owned:,} | {halo:,} | {halo / owned:.4f} "
-                         f"| {1e3 * comp:.1f} ms | {1e3 * comm:.2f} ms | {comp / (comp + comm):.3f} |")
+            lines.append(f"| {len(pts):.0e} | {ranks} | {owned:,} | {halo:,} | "
+                         f"{halo / owned:.4f} | {1e3 * comp:.1f} ms | {1e3 * comm:.2f} ms | "
+                         f"{comp / (comp + comm):.3f} |")
     c = float(np.median(fit))
     for ranks in (64, 256, 1024):
         owned = int(1e8 / ranks)

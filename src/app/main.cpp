@@ -100,7 +100,9 @@ int main(int argc, char** argv) {
   analyse->add_option("--at", analyse_options.at,
                       "Run the case to this time first and analyse the step from there [s]")
       ->capture_default_str();
-  analyse->add_option("--modes", analyse_options.modes, "Leading eigenvalues to print (0: skip the spectrum, e.g. for --growth alone)")
+  analyse->add_option("--modes", analyse_options.modes,
+                      "Leading eigenvalues to print (0: skip the spectrum, e.g. for --growth "
+                      "alone)")
       ->capture_default_str();
   analyse->add_option("--dense-limit", analyse_options.dense_limit,
                       "Also every eigenvalue of the dense matrix (exact radius and count "
@@ -113,11 +115,13 @@ int main(int argc, char** argv) {
                     "particle; away from walls); a positive eigenvalue is a shape that grows");
   analyse->add_option("--step-modes", analyse_options.step_modes,
                       "Leading eigenvalues of the full step (r, v) -> (r, v) linearised by "
-                      "finite differences, positions coupled (0: none; each costs many full "
-                      "steps: use solver.type=cholmod)")
+                      "finite differences on the fluid away from walls, positions coupled (0: "
+                      "none; 4 full steps per particle and a dense eigenproblem: coarse cases; "
+                      "needs a direct solver, solver.type=umfpack or cholmod)")
       ->capture_default_str();
   analyse->add_option("--growth", analyse_options.growth_steps,
-                      "Steps of the twin-run perturbation growth test, a power iteration on the full step map (0: none)")
+                      "Steps of the twin-run perturbation growth test, a power iteration on the "
+                      "full step map (0: none)")
       ->capture_default_str();
   analyse->add_option("--perturbation", analyse_options.perturbation,
                       "Size of that perturbation per velocity component [m/s]")
