@@ -12,6 +12,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -167,26 +168,23 @@ void validateResolution(const CaseDefinition& d) {
   }
 }
 
-/// Limits known before the run (the CFL limit needs the flow speed, checked per step).
+/// Limits known before the run (the CFL limit needs the flow speed, checked per step). An
+/// adaptive dt is chosen within them, so only its bounds are checked.
 void validateTimeStep(const CaseDefinition& d) {
-  positive("time.dt", d.time.dt);
+  positive(d.time.adaptive ? "time.dt_initial" : "time.dt", d.time.dt);
   positive("time.end", d.time.end_time);
   positive("time.cfl", d.time.cfl);
   positive("time.viscous", d.time.viscous);
   positive("time.gravity", d.time.gravity);
-  const double h = d.scheme.h_over_dx * d.dx;
-  if (d.physics.kinematic_viscosity > 0.0) {
-    const double limit = d.time.viscous * h * h / d.physics.kinematic_viscosity;
-    if (d.time.dt > limit)
-      fail("time.dt", num(d.time.dt),
-           "exceeds the viscous limit time.viscous h^2 / nu = " + approx(limit) + " s");
-  }
-  if (d.physics.gravity && d.physics.gravity->norm() > 0.0) {
-    const double limit = d.time.gravity * std::sqrt(h / d.physics.gravity->norm());
-    if (d.time.dt > limit)
-      fail("time.dt", num(d.time.dt),
-           "exceeds the gravity limit time.gravity sqrt(h / |g|) = " + approx(limit) + " s");
-  }
+  if (d.time.adaptive)
+    return;
+  const DtLimits l = dtLimits(d, 0.0);
+  if (d.time.dt > l.viscous)
+    fail("time.dt", num(d.time.dt),
+         "exceeds the viscous limit time.viscous h^2 / nu = " + approx(l.viscous) + " s");
+  if (d.time.dt > l.gravity)
+    fail("time.dt", num(d.time.dt),
+         "exceeds the gravity limit time.gravity sqrt(h / |g|) = " + approx(l.gravity) + " s");
 }
 
 void validatePhysicsAndInitial(const CaseDefinition& d) {
@@ -235,6 +233,24 @@ template <class S> void validatePart(const char* section, const S& settings) {
 }
 
 } // namespace
+
+DtLimits dtLimits(const CaseDefinition& def, double max_speed) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double h = def.scheme.h_over_dx * def.dx, nu = def.physics.kinematic_viscosity;
+  DtLimits l;
+  l.cfl = max_speed > 0.0 ? def.time.cfl * h / max_speed : inf;
+  l.viscous = nu > 0.0 ? def.time.viscous * h * h / nu : inf;
+  l.gravity = def.physics.gravity && def.physics.gravity->norm() > 0.0
+                  ? def.time.gravity * std::sqrt(h / def.physics.gravity->norm())
+                  : inf;
+  return l;
+}
+
+double adaptiveStartDt(const CaseDefinition& def) {
+  // A dt_max that is not positive is validate()'s to report, by its own key.
+  const double cap = def.time.dt_max > 0.0 ? def.time.dt_max : INFINITY;
+  return std::min(dtLimits(def, 0.0).smallest(), cap);
+}
 
 void CaseDefinition::validate() const {
   validateResolution(*this);

@@ -6,6 +6,7 @@
 #include "physics/piston.hpp"
 #include "settings/scheme_settings.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <string>
@@ -88,5 +89,19 @@ struct CaseDefinition {
   /// Throws std::invalid_argument naming the key and value (e.g. "resolution.dx = -1").
   void validate() const;
 };
+
+/// The time-step limits of a case for a given maximum fluid speed: cfl h / v, viscous h^2 / nu,
+/// gravity sqrt(h / |g|) (infinite where the speed or the physics is absent). The one place
+/// these formulas live: the per-step checks, the adaptive dt and isph2 info use them.
+struct DtLimits {
+  double cfl = 0, viscous = 0, gravity = 0;
+  double smallest() const { return std::min({cfl, viscous, gravity}); }
+};
+DtLimits dtLimits(const CaseDefinition& def, double max_speed);
+
+/// The first adaptive step's upper bound when the case gives no time.dt_initial: the
+/// smaller of the viscous and gravity limits and time.dt_max (the CFL limit needs a speed,
+/// which the solver takes from the initial particles). Infinite when none applies.
+double adaptiveStartDt(const CaseDefinition& def);
 
 } // namespace isph2

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -40,7 +41,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"resolution", {"dx", "h_over_dx", "kernel"}},
       {"physics", {"density", "gravity", "viscosity", "wall"}},
       {"initial", {"velocity", "omega", "speed", "pressure", "disorder", "seed"}},
-      {"time", {"dt", "end", "cfl", "viscous", "gravity"}},
+      {"time", {"dt", "end", "cfl", "viscous", "gravity", "dt_initial", "dt_max", "dt_growth"}},
       {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha", "composite_penalty",
                   "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
                   "min_L_condition", "min_M_rcond", "min_stencil_dominance", "eta2_factor",
@@ -424,9 +425,41 @@ void readPhysicsAndInitial(const Reader& r, const table& root, CaseDefinition& d
   }
 }
 
+/// time.dt: a number of seconds (fixed) or "adaptive", with the keys only an adaptive dt
+/// takes. Without time.dt_initial the first step's bound comes from the limits (after the
+/// physics and the resolution are read).
+void readTimeStep(const Reader& r, const table& t, CaseDefinition& d) {
+  const node* dt = t.get("dt");
+  d.time.adaptive = dt && dt->is_string();
+  if (d.time.adaptive && dt->as_string()->get() != "adaptive")
+    r.fail("time.dt", dt, "expected a number of seconds or \"adaptive\"");
+  if (!d.time.adaptive) {
+    r.read(t, "time", "dt", d.time.dt);
+    for (const char* key : {"dt_initial", "dt_max", "dt_growth"})
+      if (const node* n = t.get(key))
+        r.fail(std::string("time.") + key, n, "only with time.dt = \"adaptive\"");
+    return;
+  }
+  d.time.dt = NAN; // set below: time.dt_initial, or the limits once all is read
+  r.read(t, "time", "dt_initial", d.time.dt);
+  r.read(t, "time", "dt_max", d.time.dt_max);
+  r.read(t, "time", "dt_growth", d.time.dt_growth);
+}
+
+/// An adaptive case without time.dt_initial starts from the limits known before the run.
+void setAdaptiveStart(const Reader& r, const table& root, CaseDefinition& d) {
+  if (!d.time.adaptive || !std::isnan(d.time.dt))
+    return;
+  d.time.dt = adaptiveStartDt(d);
+  if (!std::isfinite(d.time.dt))
+    r.fail("time.dt", root.at_path("time.dt").node(),
+           "needs time.dt_initial or time.dt_max here: without gravity or viscosity no limit "
+           "bounds the first step");
+}
+
 void readTimeAndOutput(const Reader& r, const table& root, CaseDefinition& d) {
   if (const table* t = r.subtable(root, "", "time")) {
-    r.read(*t, "time", "dt", d.time.dt);
+    readTimeStep(r, *t, d);
     r.read(*t, "time", "end", d.time.end_time);
     r.read(*t, "time", "cfl", d.time.cfl);
     r.read(*t, "time", "viscous", d.time.viscous);
@@ -486,6 +519,7 @@ LoadedCase loadCaseText(std::string_view toml_text, const std::string& source_na
   readWaveSections(r, root, d);
   if (!explicit_domain)
     setDefaultDomain(d);
+  setAdaptiveStart(r, root, d);
   try {
     d.validate();
   } catch (const std::invalid_argument& e) {

@@ -202,7 +202,11 @@ void PhysicsSettings::validate() const {
 
 void TimeSettings::validate() const {
   if (!(dt > 0.0) || !std::isfinite(dt))
-    fail("time.dt", dt, "must be positive");
+    fail(adaptive ? "time.dt_initial" : "time.dt", dt, "must be positive");
+  if (!(dt_max > 0.0))
+    fail("time.dt_max", dt_max, "must be positive");
+  if (!(dt_growth >= 1.0 && dt_growth <= 2.0))
+    fail("time.dt_growth", dt_growth, "must be in [1, 2]");
   if (!(end_time > 0.0) || !std::isfinite(end_time))
     fail("time.end", end_time, "must be positive");
   if (!(cfl > 0.0 && cfl <= 2.0))

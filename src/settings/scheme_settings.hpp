@@ -8,6 +8,7 @@
 #include "operators/sph2_operators.hpp"
 #include "surface/free_surface.hpp"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -175,9 +176,18 @@ struct PhysicsSettings {
   void validate() const;
 };
 
-/// Time-step limits checked every step; dt itself is fixed per case.
+/// The time step and its limits. A fixed dt is checked against the limits every step; an
+/// adaptive one (time.dt = "adaptive") is chosen from them every step (solver/time_step.hpp).
 struct TimeSettings {
+  /// Fixed: the step [s]. Adaptive: the first step's upper bound (time.dt_initial, by
+  /// default the smaller of the viscous and gravity limits and dt_max: adaptiveStartDt), a
+  /// single dt for tools that need one (tolerances, analyse).
   double dt = 1e-4;
+  bool adaptive = false;
+  double dt_max = std::numeric_limits<double>::infinity(); ///< adaptive: dt <= dt_max [s]
+  /// Adaptive: dt_n <= dt_growth dt_{n-1}, so a flow that slows down does not jump to a dt
+  /// the pressure solve and the shifting have never seen (1: never above the first step).
+  double dt_growth = 1.1;
   double end_time = 1.0;
   double cfl = 0.5;        ///< dt <= cfl h / v_max
   double viscous = 0.125;  ///< dt <= viscous h^2 / nu

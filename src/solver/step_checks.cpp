@@ -25,18 +25,6 @@ Energies energies(const ParticleSet& p, const std::optional<Vec2>& gravity) {
   return e;
 }
 
-DtLimits dtLimits(const CaseDefinition& def, double max_speed) {
-  const double inf = std::numeric_limits<double>::infinity();
-  const double h = def.scheme.h_over_dx * def.dx, nu = def.physics.kinematic_viscosity;
-  DtLimits l;
-  l.cfl = max_speed > 0.0 ? def.time.cfl * h / max_speed : inf;
-  l.viscous = nu > 0.0 ? def.time.viscous * h * h / nu : inf;
-  l.gravity = def.physics.gravity && def.physics.gravity->norm() > 0.0
-                  ? def.time.gravity * std::sqrt(h / def.physics.gravity->norm())
-                  : inf;
-  return l;
-}
-
 namespace {
 
 [[noreturn]] void fail(const char* check, const StepDiagnostics& d, const ParticleSet& p,
@@ -112,10 +100,16 @@ void checkSurfaceCount(const CaseDefinition& def, const StepDiagnostics& d, cons
   }
 }
 
+/// An adaptive dt was chosen from the speed at the step's start, and an accelerating flow
+/// ends every step a little faster: it fails the CFL check only when that speed more than
+/// doubled within the step (the start of a blow-up), not for the ordinary growth.
+constexpr double kAdaptiveCflSlack = 2.0;
+
 void checkDt(const CaseDefinition& def, const ParticleSet& p, const StepDiagnostics& d,
              const Energies& e) {
   const DtLimits l = dtLimits(def, e.max_speed);
-  const double dt = def.time.dt;
+  const double dt = d.dt;
+  const double cfl_limit = def.time.adaptive ? kAdaptiveCflSlack * l.cfl : l.cfl;
   auto describe = [dt](const char* what, double limit) {
     std::ostringstream m;
     m << "dt = " << dt << " s exceeds the " << what << " limit " << limit << " s";
@@ -125,9 +119,10 @@ void checkDt(const CaseDefinition& def, const ParticleSet& p, const StepDiagnost
     fail("viscous", d, p, -1, describe("viscous", l.viscous));
   if (dt > l.gravity)
     fail("gravity", d, p, -1, describe("gravity", l.gravity));
-  if (dt > l.cfl)
-    fail("CFL", d, p, e.fastest, describe("CFL", l.cfl) + " (speed " + std::to_string(e.max_speed) +
-                                     " m/s)");
+  if (dt > cfl_limit)
+    fail("CFL", d, p, e.fastest,
+         describe(def.time.adaptive ? "CFL (x2 for an adaptive dt)" : "CFL", cfl_limit) +
+             " (speed " + std::to_string(e.max_speed) + " m/s)");
 }
 
 } // namespace

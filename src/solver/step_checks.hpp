@@ -21,7 +21,9 @@ Energies energies(const ParticleSet& p, const std::optional<Vec2>& gravity);
 /// Throws NumericalFailure, naming step, time, particle (when one is to blame), its position
 /// and the check, for:
 ///  - "NaN": a non-finite value in any per-particle field (the field is named);
-///  - "viscous", "gravity", "CFL": dt above a time-step limit (CFL names the fastest particle);
+///  - "viscous", "gravity", "CFL": the step's dt (d.dt) above a time-step limit (CFL names
+///    the fastest particle; an adaptive dt, chosen at the step's start, may exceed the CFL
+///    limit at its end by up to 2x);
 ///  - "left domain": a fluid particle outside [domain_lo, domain_hi];
 ///  - "through wall": with a tank, a fluid particle beyond the centre line of a wall layer
 ///    (x < -dx/2 or x > width + dx/2 below the wall tops, or y < -dx/2);
@@ -37,12 +39,5 @@ void checkStep(const CaseDefinition& def, const ParticleSet& p, const StepDiagno
 /// The free-surface count of a state that a step starts from, for checkStep; nullopt for
 /// the initial state (step 0), whose flags come from no detection.
 std::optional<std::size_t> previousSurfaceCount(const ParticleSet& state);
-
-/// The time-step limits of a case for a given maximum speed: cfl h / v, viscous h^2 / nu,
-/// gravity sqrt(h / |g|) (infinite where the physics is absent).
-struct DtLimits {
-  double cfl = 0, viscous = 0, gravity = 0;
-};
-DtLimits dtLimits(const CaseDefinition& def, double max_speed);
 
 } // namespace isph2

@@ -63,6 +63,7 @@ Provoked provoke(CaseDefinition d, const std::function<void(CaseDefinition&, Par
   StepDiagnostics diag;
   diag.step = 7;
   diag.time = 0.007;
+  diag.dt = d.time.dt; // a fixed-dt step: its dt is the case's (after spoil changed it)
   diag.surface_particles = surface_now;
   try {
     checkStep(d, p, diag, energies(p, d.physics.gravity), previous_surface);
