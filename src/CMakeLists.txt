@@ -25,6 +25,7 @@ add_library(isph2_core STATIC
   settings/scheme_settings.cpp
   cases/initial_fields.cpp
   solver/step_checks.cpp
+  solver/time_step.cpp
   solver/observables.cpp
   solver/wave_gauges.cpp
   solver/solitary_wave.cpp

@@ -9,6 +9,7 @@
 #include "cases/scene_builder.hpp"
 #include "solver/observables.hpp"
 #include "solver/simulation.hpp"
+#include "solver/time_step.hpp"
 
 #include <unistd.h>
 
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 namespace isph2::app {
 namespace {
@@ -49,13 +51,14 @@ public:
   StopSignals& operator=(const StopSignals&) = delete;
 };
 
-/// Output falls due on a grid of simulated times k * interval (0: every step). The half-step
-/// tolerance absorbs round-off in the accumulated time. The grid point at or before the
-/// start time counts as written (the initial state, or the checkpoint's on a restart).
+/// Output falls due on a grid of simulated times k * interval (0: every step). The tolerance
+/// absorbs round-off in the accumulated time (half a fixed step; adaptive steps land on the
+/// grid, timeTolerance). The grid point at or before the start time counts as written (the
+/// initial state, or the checkpoint's on a restart).
 class Schedule {
 public:
-  Schedule(double interval, double dt, double start)
-      : interval_(interval), tolerance_(0.5 * dt), last_(index(start)) {}
+  Schedule(double interval, const CaseDefinition& def, double start)
+      : interval_(interval), tolerance_(timeTolerance(def, interval)), last_(index(start)) {}
   bool due(double time) {
     if (interval_ <= 0)
       return true;
@@ -113,6 +116,16 @@ void reportFailure(const NumericalFailure& f, const Simulation& sim, Outputs& ou
             << out.checkpointPath().string() << "\n";
 }
 
+/// "5e-04 s", or "adaptive (cfl 0.5, first step <= 6.4e-03 s)" for the start-up line.
+std::string dtText(const TimeSettings& t) {
+  std::ostringstream m;
+  if (t.adaptive)
+    m << "adaptive (cfl " << t.cfl << ", first step <= " << t.dt << " s)";
+  else
+    m << t.dt << " s";
+  return m.str();
+}
+
 int stopCode(int signal) {
   return signal == SIGTERM ? exitcode::terminated : exitcode::interrupted;
 }
@@ -121,13 +134,13 @@ int stopCode(int signal) {
 int runLoop(Simulation& sim, Outputs& out) {
   const CaseDefinition& def = sim.definition();
   const double end = def.time.end_time, start = sim.state().time;
-  Schedule particle_schedule(def.output.interval, def.time.dt, start);
-  Schedule diagnostics_schedule(def.output.diagnostics_interval, def.time.dt, start);
+  Schedule particle_schedule(def.output.interval, def, start);
+  Schedule diagnostics_schedule(def.output.diagnostics_interval, def, start);
   std::optional<Schedule> checkpoint_schedule;
   if (def.output.checkpoint_interval > 0)
-    checkpoint_schedule.emplace(def.output.checkpoint_interval, def.time.dt, start);
+    checkpoint_schedule.emplace(def.output.checkpoint_interval, def, start);
   Progress progress(start, end, isatty(fileno(stderr)) != 0);
-  while (sim.state().time < end - 0.5 * def.time.dt) {
+  while (sim.state().time < end - timeTolerance(def, end)) {
     if (const int signal = g_stop_signal) {
       progress.finish(sim.state().time, sim.state().step);
       out.writeParticles(sim.state());
@@ -169,7 +182,7 @@ int runCommand(const CaseArguments& args, const RunOptions& options) {
   Outputs out = restarted ? openContinuedOutputs(c, start.out_dir, sim.state())
                           : openFreshOutputs(c, start.out_dir.string());
   std::cerr << "isph2: " << c.definition.name << " (" << c.definition.scheme.preset << "), "
-            << sim.state().size() << " particles, dt = " << c.definition.time.dt << " s, "
+            << sim.state().size() << " particles, dt = " << dtText(c.definition.time) << ", "
             << (restarted
                     ? "from the checkpoint at t = " + std::to_string(sim.state().time) + " s, "
                     : std::string())

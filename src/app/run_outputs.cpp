@@ -3,7 +3,9 @@
 
 #include "io/output_continuation.hpp"
 #include "solver/observables.hpp"
+#include "solver/time_step.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
@@ -102,9 +104,12 @@ Outputs openContinuedOutputs(const LoadedCase& c, const fs::path& dir, const Par
     out.last_particle_step = last_frame; // the frame the first run stopped at is not doubled
   continueCsv(out.diagnostics, dir / "diagnostics.csv", diagnosticsColumns(),
               static_cast<double>(s.step));
-  // Observables are keyed by time; half a step absorbs round-off in the accumulated time.
-  if (!continueCsv(out.observables, dir / "observables.csv",
-                   observableColumns(c.definition), s.time + 0.5 * s.dt))
+  // Observables are keyed by time; the tolerance absorbs round-off in the accumulated time
+  // (half a fixed step; adaptive steps land on their output times).
+  const double tolerance =
+      c.definition.time.adaptive ? timeTolerance(c.definition, std::max(s.time, 1.0)) : 0.5 * s.dt;
+  if (!continueCsv(out.observables, dir / "observables.csv", observableColumns(c.definition),
+                   s.time + tolerance))
     out.observables.writeRow(observe(c.definition, s));
   return out;
 }

@@ -13,6 +13,7 @@
 #include "solver/projection_parts.hpp"
 #include "solver/projection_probe.hpp"
 #include "solver/step_checks.hpp"
+#include "solver/time_step.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -82,6 +83,9 @@ struct Simulation::Impl {
   CompositePpe composite;      ///< the least-squares PPE, when the scheme uses it
   CompatibleKernel compatible; ///< built after the surface detection when the scheme uses it
   std::vector<Vec2> start_position;
+  /// This step's size, chosen once at its start (planStep): every phase integrates over
+  /// plan.dt, never over the case's time.dt (which an adaptive case only starts from).
+  StepPlan plan;
 
   Impl(const CaseDefinition& d, ParticleSet initial, std::optional<double> reference)
       : def(d), state(std::move(initial)),
@@ -98,6 +102,15 @@ struct Simulation::Impl {
   }
 
   // --- the phases of one step -------------------------------------------------------------
+  /// The step's dt (fixed, or adaptive from the state), then the paddle to its place at the
+  /// step's end.
+  void beginStep() {
+    plan = planStep(def, state);
+    next = state;
+    diag = StepDiagnostics{};
+    movePiston(def.wave_maker, plan.dt, mirror, next);
+  }
+
   void updateNeighbours(std::span<const Vec2> positions) {
     NeighbourList list = std::move(geometry.neighbours); // its storage, refilled
     geometry.neighbours = NeighbourList{};               // valid (empty) should find throw
@@ -125,7 +138,7 @@ struct Simulation::Impl {
                                   def.physics.no_slip, next.velocity, next.kind);
     }
     PhaseTimer t(diag.seconds.predict);
-    const double dt = def.time.dt;
+    const double dt = plan.dt;
     for (std::size_t i = 0; i < next.size(); ++i) {
       if (next.kind[i] != Kind::Fluid)
         continue;
@@ -142,7 +155,7 @@ struct Simulation::Impl {
     start_position = next.position;
     for (std::size_t i = 0; i < next.size(); ++i)
       if (next.kind[i] == Kind::Fluid)
-        next.position[i] = def.periodic.wrap(next.position[i] + def.time.dt * next.velocity[i]);
+        next.position[i] = def.periodic.wrap(next.position[i] + plan.dt * next.velocity[i]);
   }
 
   void detectFreeSurface() {
@@ -173,7 +186,7 @@ struct Simulation::Impl {
     in.velocity = next.velocity;
     if (def.scheme.ppe.wall_approach_pressure) // an empty span switches the term off
       in.wall_normal = wall_normal;
-    in.dt = def.time.dt;
+    in.dt = plan.dt;
     in.previous_velocity = state.velocity; // a moving piston's acceleration
     return in;
   }
@@ -204,7 +217,7 @@ struct Simulation::Impl {
     diag.ppe_residual = report.residual;
     diag.ppe_converged = report.converged;
     if (!report.converged && def.scheme.solver.fail_on_no_convergence)
-      throw NumericalFailure("PPE", next.step + 1, next.time + def.time.dt, -1, Vec2::Zero(),
+      throw NumericalFailure("PPE", next.step + 1, plan.end_time, -1, Vec2::Zero(),
                              solver->name() + ": " + report.message);
   }
 
@@ -249,7 +262,7 @@ struct Simulation::Impl {
     const auto grad = pressureGradient(geometry, sph2_needed ? &sph2 : nullptr,
                                        def.scheme.pressure_gradient, def.scheme.gradient_kernel,
                                        next.pressure, next.mass, next.density, compatible.K);
-    const double dt = def.time.dt;
+    const double dt = plan.dt;
     for (std::size_t i = 0; i < next.size(); ++i)
       if (next.kind[i] == Kind::Fluid)
         next.velocity[i] -= dt / next.density[i] * grad[i];
@@ -280,7 +293,7 @@ struct Simulation::Impl {
     if (!def.scheme.shifting.enabled)
       return;
     PhaseTimer t(diag.seconds.shift);
-    isph2::shiftParticles(geometry, def.scheme.shifting, def.dx, def.time.dt, w_dx, next.kind,
+    isph2::shiftParticles(geometry, def.scheme.shifting, def.dx, plan.dt, w_dx, next.kind,
                           next.free_surface,
                           def.tank ? std::span<const Vec2>(wall_normal) : std::span<const Vec2>(),
                           next.position, next.velocity, next.pressure);
@@ -290,12 +303,12 @@ struct Simulation::Impl {
 
   void recordDiagnostics() {
     PhaseTimer t(diag.seconds.diagnostics);
-    next.time = state.time + def.time.dt;
+    next.time = plan.end_time;
     next.step = state.step + 1;
-    next.dt = def.time.dt;
+    next.dt = plan.natural; // what the next step grows from (time_step.hpp)
     diag.step = next.step;
     diag.time = next.time;
-    diag.dt = def.time.dt;
+    diag.dt = plan.dt;
     const Energies e = energies(next, def.physics.gravity);
     diag.kinetic_energy = e.kinetic;
     diag.potential_energy = e.potential;
@@ -314,7 +327,7 @@ struct Simulation::Impl {
     if (def.physics.gravity)
       for (std::size_t i = 0; i < v.size(); ++i)
         if (next.kind[i] != Kind::Fluid)
-          v[i] += def.time.dt * *def.physics.gravity;
+          v[i] += plan.dt * *def.physics.gravity;
     return v;
   }
 
@@ -327,7 +340,7 @@ struct Simulation::Impl {
                            {next.kind, mirror, next.free_surface, near_surface_det, compatible.K});
     const std::vector<double> density = densitySource();
     for (std::size_t i = 0; i < div.size(); ++i)
-      div[i] = div[i] * def.physics.density / def.time.dt + (density.empty() ? 0.0 : density[i]);
+      div[i] = div[i] * def.physics.density / plan.dt + (density.empty() ? 0.0 : density[i]);
     return div;
   }
 
@@ -336,7 +349,7 @@ struct Simulation::Impl {
   /// rho_ref by construction (missing neighbours), and acting on that deficit would pull the
   /// surface layers inwards.
   std::vector<double> densitySource() const {
-    const double dt = def.time.dt, alpha = def.scheme.ppe.alpha;
+    const double dt = plan.dt, alpha = def.scheme.ppe.alpha;
     if (!(alpha > 0.0))
       return {};
     std::vector<double> s = summationDensity(next.mass);
@@ -389,9 +402,7 @@ struct Simulation::Impl {
   /// The phases of step() up to the assembled PPE, then the solve and correction only to
   /// record the wall guard's removals; `state` is untouched.
   FrozenProjection freeze() {
-    next = state;
-    diag = StepDiagnostics{};
-    movePiston(def.wave_maker, def.time.dt, mirror, next);
+    beginStep();
     predictVelocity();
     advect();
     updateNeighbours(next.position);
@@ -399,15 +410,14 @@ struct Simulation::Impl {
     assemblePressure();
     FrozenProjection f{def,    next,        geometry,         sph2, sph2_needed,  ppe,
                        mirror, wall_normal, near_surface_det, {},   compatible.K, composite};
+    f.def.time.dt = plan.dt; // the probe's one dt is this step's
     solvePressure();
     correctVelocity(&f.guard);
     return f;
   }
 
   const StepDiagnostics& step() {
-    next = state;
-    diag = StepDiagnostics{};
-    movePiston(def.wave_maker, def.time.dt, mirror, next); // the paddle to its place at t + dt
+    beginStep();
     predictVelocity();
     advect();
     updateNeighbours(next.position);

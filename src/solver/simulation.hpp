@@ -73,7 +73,8 @@ public:
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
 
-  /// Advances one step of the case's dt. On failure throws NumericalFailure and leaves
+  /// Advances one step (time_step.hpp: the case's fixed dt, or an adaptive one landing on
+  /// the output times). On failure throws NumericalFailure and leaves
   /// state() at the last good state.
   const StepDiagnostics& step();
   /// The projection the next step would apply, frozen at the current state (positions r*,

@@ -91,11 +91,15 @@ add_test(NAME app:restart_bit_identical_isph2
          COMMAND ${restart_test} ${out}/restart_isph2 identity --scheme isph2)
 add_test(NAME app:restart_bit_identical_conventional
          COMMAND ${restart_test} ${out}/restart_conventional identity --scheme conventional)
+# An adaptive dt is part of the state (its growth continues from the checkpoint's dt).
+add_test(NAME app:restart_bit_identical_adaptive
+         COMMAND ${restart_test} ${out}/restart_adaptive identity --set time.dt=adaptive)
 add_test(NAME app:checkpoint_survives_sigkill COMMAND ${restart_test} ${out}/restart_kill sigkill)
 add_test(NAME app:sigterm_sigint_write_checkpoint
          COMMAND ${restart_test} ${out}/restart_signals signals)
 add_test(NAME app:restart_changed_case_refused
          COMMAND ${restart_test} ${out}/restart_changed changed)
 set_tests_properties(app:restart_bit_identical_isph2 app:restart_bit_identical_conventional
+                     app:restart_bit_identical_adaptive
                      app:checkpoint_survives_sigkill app:sigterm_sigint_write_checkpoint
                      app:restart_changed_case_refused PROPERTIES TIMEOUT 300)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checkpoint and restart tests of `isph2 run` (ctest: app:restart_*).
 
-  restart_test.py ISPH2 TOOL CASE OUT MODE [--scheme S]
+  restart_test.py ISPH2 TOOL CASE OUT MODE [--scheme S] [--set time.dt=adaptive]
 
 MODE
   identity   N steps uninterrupted against N/2, a checkpoint, a restart and N/2 more: the
@@ -72,7 +72,8 @@ def identity():
     print(text)
     if code != 0:
         fail("the restarted run's final state differs from the uninterrupted one's")
-    if checkpoint_step(os.path.join(a, "checkpoint.h5")) != 400:
+    # An adaptive dt lands on t = 0.1, an output time of both runs, in as many steps.
+    if "time.dt=adaptive" not in EXTRA and checkpoint_step(os.path.join(a, "checkpoint.h5")) != 400:
         fail("expected 400 steps (0.2 s at dt = 5e-4)")
     for name in ("observables.csv", "diagnostics.csv"):
         if csv_without_timings(os.path.join(a, name)) != csv_without_timings(os.path.join(b, name)):

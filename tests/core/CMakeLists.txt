@@ -13,6 +13,7 @@ add_executable(isph2_core_tests
   test_piston.cpp
   test_wave_gauges.cpp
   test_step_checks.cpp
+  test_time_step.cpp
   test_projection.cpp
   test_step_map.cpp
 )
