@@ -52,31 +52,54 @@ SpeedEstimate estimateSpeed(const CaseDefinition& d, const ParticleSet& p) {
   return est;
 }
 
-void printLimit(const char* name, double limit, double dt, const std::string& formula) {
+void printLimit(const char* name, double limit, double dt, const std::string& formula,
+                bool adaptive) {
   if (!std::isfinite(limit)) {
     std::printf("  %-9s none (%s)\n", name, formula.c_str());
     return;
   }
-  std::printf("  %-9s %.3g s  (%s; dt is %.2g of it)\n", name, limit, formula.c_str(),
-              dt / limit);
+  if (adaptive)
+    std::printf("  %-9s %.3g s  (%s)\n", name, limit, formula.c_str());
+  else
+    std::printf("  %-9s %.3g s  (%s; dt is %.2g of it)\n", name, limit, formula.c_str(),
+                dt / limit);
 }
 
-void printTimeStep(const CaseDefinition& d, const ParticleSet& p, double h) {
+/// An adaptive dt is chosen from the limits below every step, so only its bounds and a
+/// step count at the smallest of the limits (an estimate: the flow's real speed decides).
+void printAdaptiveStep(const TimeSettings& t, double smallest_limit) {
+  std::printf("time step\n  dt        adaptive: min(limits below, %g x the previous dt",
+              t.dt_growth);
+  if (std::isfinite(t.dt_max))
+    std::printf(", dt_max %g s", t.dt_max);
+  std::printf("), first step <= %g s, shortened to land on output times\n", t.dt);
+  const double dt = std::min(smallest_limit, t.dt_max);
+  if (std::isfinite(dt))
+    std::printf("            about %lld steps to t = %g s at %.3g s (the smallest limit below)\n",
+                static_cast<long long>(std::ceil(t.end_time / dt - 1e-9)), t.end_time, dt);
+}
+
+void printTimeStep(const CaseDefinition& d, const ParticleSet& p) {
   const TimeSettings& t = d.time;
-  const auto steps = static_cast<long long>(std::ceil(t.end_time / t.dt - 1e-9));
-  std::printf("time step\n  dt        %g s, %lld steps to t = %g s\n", t.dt, steps, t.end_time);
   const SpeedEstimate v = estimateSpeed(d, p);
+  const DtLimits l = dtLimits(d, v.value);
+  if (t.adaptive) {
+    printAdaptiveStep(t, l.smallest());
+  } else {
+    const auto steps = static_cast<long long>(std::ceil(t.end_time / t.dt - 1e-9));
+    std::printf("time step\n  dt        %g s, %lld steps to t = %g s\n", t.dt, steps, t.end_time);
+  }
   char v_text[32];
   std::snprintf(v_text, sizeof v_text, "%.3g", v.value);
-  printLimit("CFL", v.value > 0 ? t.cfl * h / v.value : INFINITY, t.dt,
+  printLimit("CFL", l.cfl, t.dt,
              v.value > 0 ? "cfl h / v_est, v_est = " + std::string(v_text) + " m/s: " + v.basis
-                         : v.basis);
-  const double nu = d.physics.kinematic_viscosity;
-  printLimit("viscous", nu > 0 ? t.viscous * h * h / nu : INFINITY, t.dt,
-             nu > 0 ? "viscous h^2 / nu" : "inviscid");
-  const double g = d.physics.gravity ? d.physics.gravity->norm() : 0.0;
-  printLimit("gravity", g > 0 ? t.gravity * std::sqrt(h / g) : INFINITY, t.dt,
-             g > 0 ? "gravity sqrt(h / |g|)" : "no gravity");
+                         : v.basis,
+             t.adaptive);
+  const bool viscous = d.physics.kinematic_viscosity > 0;
+  printLimit("viscous", l.viscous, t.dt, viscous ? "viscous h^2 / nu" : "inviscid", t.adaptive);
+  const bool gravity = d.physics.gravity && d.physics.gravity->norm() > 0;
+  printLimit("gravity", l.gravity, t.dt, gravity ? "gravity sqrt(h / |g|)" : "no gravity",
+             t.adaptive);
 }
 
 /// Memory of one step, from the arrays the core keeps: a sketch of the peak, not a bound.
@@ -120,7 +143,7 @@ int infoCommand(const CaseArguments& args) {
               h, d.scheme.h_over_dx, d.scheme.kernel.c_str(), support);
   std::printf("particles\n  fluid %zu, wall %zu, dummy %zu, piston %zu, total %zu\n",
               counts.fluid, counts.wall, counts.dummy, counts.piston, counts.total());
-  printTimeStep(d, p, h);
+  printTimeStep(d, p);
   printCost(d, counts, support);
   std::printf("domain    [%g, %g] x [%g, %g] m\n", d.domain_lo.x(), d.domain_hi.x(),
               d.domain_lo.y(), d.domain_hi.y());

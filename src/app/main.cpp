@@ -31,7 +31,7 @@ void addCaseOptions(CLI::App& cmd, CaseArguments& args, std::optional<std::strin
   cmd.add_option("--set", args.overrides.sets,
                  "Override one case key, section.key=value (value as in TOML: number, "
                  "true/false, \"string\" or bare word, [array]); repeatable, later wins. "
-                 "Example: --set resolution.dx=0.01")
+                 "Examples: --set resolution.dx=0.01, --set time.dt=adaptive")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
@@ -80,8 +80,9 @@ int main(int argc, char** argv) {
       ->needs(restart);
   run->footer(kExitCodes);
   CLI::App* info = app.add_subcommand(
-      "info", "Describe a case without running it: particle counts per kind, dt and its "
-              "CFL/viscous/gravity limits, neighbours per particle, memory estimate");
+      "info", "Describe a case without running it: particle counts per kind, dt (fixed, or "
+              "adaptive and its bounds) and its CFL/viscous/gravity limits, neighbours per "
+              "particle, memory estimate");
   addCaseOptions(*info, info_args, info_scheme);
   info->add_option("--until", info_until,
                    "Describe the run to this simulated time [s] (replaces time.end), as run "

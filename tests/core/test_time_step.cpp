@@ -3,6 +3,7 @@
 // bit for bit, and a fixed dt is what it always was.
 #include "cases/scene_builder.hpp"
 #include "solver/simulation.hpp"
+#include "solver/step_checks.hpp"
 #include "solver/time_step.hpp"
 #include "test_support.hpp"
 
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 using namespace isph2;
@@ -201,4 +203,28 @@ TEST_CASE("a fixed dt ignores the limits and the output times", "[solver][time s
     CHECK(sim.state().time == t);
     CHECK(sim.state().dt == 1e-3);
   }
+}
+
+TEST_CASE("the CFL check allows an adaptive dt up to twice the limit at the step's end",
+          "[solver][time step]") {
+  // An adaptive dt is chosen from the speed at the step's start; an accelerating flow ends
+  // the step faster. Only a speed that more than doubled within the step is a failure.
+  auto check = [](bool adaptive, double dt_over_limit) {
+    CaseDefinition d = adaptiveTank();
+    d.time.adaptive = adaptive;
+    const ParticleSet p = movingState(d, 5.0, 1e-3); // CFL 5.2e-3 s, gravity 1.8e-2 s
+    StepDiagnostics diag;
+    diag.step = 6;
+    diag.dt = dt_over_limit * dtLimits(d, 5.0).cfl;
+    d.time.dt = diag.dt; // the fixed case's dt is the step's
+    try {
+      checkStep(d, p, diag, energies(p, d.physics.gravity));
+    } catch (const NumericalFailure& f) {
+      return f.check;
+    }
+    return std::string();
+  };
+  CHECK(check(false, 1.5) == "CFL");
+  CHECK(check(true, 1.5).empty());
+  CHECK(check(true, 2.5) == "CFL");
 }

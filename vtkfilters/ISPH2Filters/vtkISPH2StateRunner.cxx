@@ -25,9 +25,16 @@ bool StateRunner::RestartIsExact(const isph2::CaseDefinition&, const isph2::Part
   return std::find(s.kind.begin(), s.kind.end(), isph2::Kind::Piston) == s.kind.end();
 }
 
+double StateRunner::HalfStep(const isph2::ParticleSet& s) const
+{
+  // An adaptive run's steps vary: half of the state's own (its steps land on the output
+  // times exactly, so a state at an animation time on that grid is found).
+  return 0.5 * (this->Def.time.adaptive && s.dt > 0.0 ? s.dt : this->Def.time.dt);
+}
+
 bool StateRunner::Matches(const isph2::ParticleSet& s, double t) const
 {
-  const double half = 0.5 * this->Def.time.dt;
+  const double half = this->HalfStep(s);
   return s.time >= t - half && s.time < t + half;
 }
 
@@ -81,11 +88,10 @@ void StateRunner::Restart(double t)
 {
   // Latest cached state before t, when starting from it continues the run bit for bit.
   const isph2::ParticleSet* start = &this->Input;
-  const double before = t - 0.5 * this->Def.time.dt;
   for (const auto& entry : this->Cache)
   {
     const isph2::ParticleSet& s = entry.second;
-    if (s.time < before && s.time > start->time && RestartIsExact(this->Def, s))
+    if (s.time < t - this->HalfStep(s) && s.time > start->time && RestartIsExact(this->Def, s))
     {
       start = &s;
     }
@@ -105,8 +111,7 @@ void StateRunner::Restart(double t)
 AdvanceResult StateRunner::AdvanceTo(double t, const std::function<bool(double)>& progress)
 {
   AdvanceResult r;
-  const double dt = this->Def.time.dt;
-  if (t < this->Input.time + 0.5 * dt)
+  if (t < this->Input.time + this->HalfStep(this->Input))
   {
     r.state = &this->Input; // at or before the start: the input itself
     r.from_cache = true;
@@ -117,13 +122,13 @@ AdvanceResult StateRunner::AdvanceTo(double t, const std::function<bool(double)>
     r.from_cache = true;
     return r;
   }
-  if (!this->Sim || this->Sim->state().time >= t + 0.5 * dt)
+  if (!this->Sim || this->Sim->state().time >= t + this->HalfStep(this->Sim->state()))
   {
     this->Restart(t);
     r.restarted = true;
   }
   const double start = this->Sim->state().time;
-  while (this->Sim->state().time < t - 0.5 * dt)
+  while (this->Sim->state().time < t - this->HalfStep(this->Sim->state()))
   {
     if (this->FailedStep >= 0 && this->Sim->state().step + 1 == this->FailedStep)
     {

@@ -56,6 +56,8 @@ public:
   static bool RestartIsExact(const isph2::CaseDefinition& def, const isph2::ParticleSet& s);
 
 private:
+  /// Half a step at s: the tolerance within which s is the state at a time.
+  double HalfStep(const isph2::ParticleSet& s) const;
   bool Matches(const isph2::ParticleSet& s, double t) const;
   const isph2::ParticleSet* FindCached(double t);
   void Remember(const isph2::ParticleSet& s);

@@ -403,7 +403,14 @@ bool vtkISPH2Step::Prepare(vtkInformation* inInfo, vtkPolyData* input)
   }
   const isph2::LoadedCase c = LoadCase(this->CaseFile, inInfo, input,
     Overrides(this, this->Settings));
-  const std::string key = c.effective_toml + "\n# input " + InputIdentity(input);
+  // An adaptive dt lands on the case's output times: make those the animation times.
+  isph2::CaseDefinition def = c.definition;
+  if (def.time.adaptive && this->OutputInterval > 0.0)
+  {
+    def.output.interval = this->OutputInterval;
+  }
+  const std::string key = c.effective_toml + "\n# input " + InputIdentity(input) +
+    "\n# landing interval " + std::to_string(def.output.interval);
   in.SetupTime.Modified();
   if (key == in.Key)
   {
@@ -417,7 +424,7 @@ bool vtkISPH2Step::Prepare(vtkInformation* inInfo, vtkPolyData* input)
     vtkErrorMacro(<< error);
     return false;
   }
-  in.Runner.Reset(c.definition, std::move(state));
+  in.Runner.Reset(def, std::move(state));
   in.EffectiveToml = c.effective_toml;
   in.Key = key;
   return true;
