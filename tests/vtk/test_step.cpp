@@ -59,6 +59,16 @@ TEST_CASE("step: stepping to t1 then t2 equals stepping straight to t2, bit for 
   CHECK(a->GetNumberOfRestarts() == 1);
 }
 
+TEST_CASE("step: an adaptive dt lands exactly on the filter's animation times", "[vtk][step]") {
+  auto s = hydrostaticSource(0.05);
+  auto st = stepOn(s);
+  st->AddSetting("time.dt=adaptive");
+  st->SetOutputInterval(0.03); // not the case's 0.05 s: the steps land on the filter's grid
+  auto out = outputAt(st.Get(), 3 * 0.03);
+  CHECK(isph2test::fieldValue(out, "time") == 3 * 0.03);
+  CHECK(isph2test::fieldValue(out, "step") < 90); // a fixed 1e-3 s would take 90
+}
+
 TEST_CASE("step: the VTK path runs exactly what the core runs", "[vtk][step]") {
   isph2::CaseOverrides o;
   o.sets = {"resolution.dx=0.05"};
