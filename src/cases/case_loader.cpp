@@ -440,16 +440,15 @@ void readTimeStep(const Reader& r, const table& t, CaseDefinition& d) {
         r.fail(std::string("time.") + key, n, "only with time.dt = \"adaptive\"");
     return;
   }
-  d.time.dt = NAN; // set below: time.dt_initial, or the limits once all is read
-  r.read(t, "time", "dt_initial", d.time.dt);
+  r.read(t, "time", "dt_initial", d.time.dt); // without it: setAdaptiveStart
   r.read(t, "time", "dt_max", d.time.dt_max);
   r.read(t, "time", "dt_growth", d.time.dt_growth);
 }
 
 /// An adaptive case without time.dt_initial starts from the limits known before the run.
 void setAdaptiveStart(const Reader& r, const table& root, CaseDefinition& d) {
-  if (!d.time.adaptive || !std::isnan(d.time.dt))
-    return;
+  if (!d.time.adaptive || root.at_path("time.dt_initial"))
+    return; // a given dt_initial is validate()'s to check, also a nan
   d.time.dt = adaptiveStartDt(d);
   if (!std::isfinite(d.time.dt))
     r.fail("time.dt", root.at_path("time.dt").node(),
