@@ -169,6 +169,9 @@ void printSurfaceStiffness(const CaseDefinition& def, const Simulation& sim) {
 int analyseCommand(const CaseArguments& args, const AnalyseOptions& options) {
   const LoadedCase c = loadCaseFile(args.case_path, args.overrides);
   const CaseDefinition& def = c.definition;
+  if (def.time.adaptive) // the probes linearise steps of one given dt
+    throw CaseError(args.case_path + ": time.dt = \"adaptive\": isph2 analyse studies steps of "
+                    "one fixed dt; give it one, e.g. --set time.dt=1e-3");
   Simulation sim = simulationAt(def, options.at);
   std::printf("case %s (%s), t = %g s (step %lld), dt = %g s, %zu particles\n", def.name.c_str(),
               def.scheme.preset.c_str(), sim.state().time, static_cast<long long>(sim.state().step),

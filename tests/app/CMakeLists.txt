@@ -32,6 +32,11 @@ add_test(NAME app:bad_set_exit_2
          COMMAND ${check} "-DARGS=run|${cases}/hydrostatic.toml|--set|resolution.dx=-0.05|--out|${out}/bad_set"
                  -DEXPECT_CODE=2 "-DEXPECT_STDERR=hydrostatic.toml: resolution.dx = -0.05: must be positive"
                  ${script})
+add_test(NAME app:analyse_adaptive_dt_exit_2
+         COMMAND ${check} "-DARGS=analyse|${cases}/hydrostatic.toml|--set|time.dt=\"adaptive\""
+                 -DEXPECT_CODE=2
+                 "-DEXPECT_STDERR=hydrostatic.toml: time.dt = .adaptive.: isph2 analyse studies steps of one fixed dt"
+                 ${script})
 # A representative subset of the bad-input table (tests/cases/test_bad_inputs.cpp) through
 # the command: both subcommands exit 2 with "file: key = value: why" (or file:line:column).
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
