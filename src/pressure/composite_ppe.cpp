@@ -53,19 +53,6 @@ void mapPressures(const PpeSystem& s, const PpeInputs& in, CompositePpe& c) {
   c.T.setFromTriplets(t.begin(), t.end());
 }
 
-/// A periodic box has no Dirichlet condition: both G_T^T W G_T and the penalty vanish on a
-/// constant pressure, so A is singular. As for the standard system (pressure/ppe.cpp): the
-/// right-hand side made zero-mean and the diagonal shifted by 1e-6 of its mean; the caller's
-/// pressure is then defined up to that constant, which a gradient does not see.
-void regulariseConstantMode(CompositePpe& c) {
-  if (c.b.size() == 0)
-    return;
-  c.b.array() -= c.b.mean();
-  const double shift = 1e-6 * c.A.diagonal().cwiseAbs().mean();
-  for (Eigen::Index r = 0; r < c.A.rows(); ++r)
-    c.A.coeffRef(r, r) += shift;
-}
-
 } // namespace
 
 void assembleCompositePpe(const Geometry& g, std::span<const Vec2> K, const PpeSystem& standard,
@@ -128,8 +115,8 @@ void assembleCompositePpe(const Geometry& g, std::span<const Vec2> K, const PpeS
     for (std::size_t i = 0; i < n; ++i)
       if (c.unknown_of[i] >= 0)
         c.b[c.unknown_of[i]] -= g.volume[i] * source[i];
-  if (standard.pinned) // no Dirichlet condition anywhere: as the standard system does
-    regulariseConstantMode(c);
+  if (standard.pinned) // no Dirichlet condition anywhere: G_T^T W G_T and the penalty vanish
+    regulariseConstantMode(c.A, c.b); // on a constant pressure, as the standard A does
 }
 
 void compositePressure(const CompositePpe& c, const Eigen::VectorXd& x, std::span<double> p) {

@@ -96,8 +96,8 @@ struct RowEntries {
 /// -lap p_i = -source_i with lap p_i = sum_j c_ij (p_j - p_i); dummies map to their wall.
 /// Returns -1, or a dummy neighbour that has no wall particle.
 std::int64_t fluidRow(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
-              const PpeSystem& s, std::size_t i, double source, int row, RowEntries& entries,
-              double& rhs) {
+                      const PpeSystem& s, std::size_t i, double source, int row,
+                      RowEntries& entries, double& rhs) {
   double diagonal = 0.0;
   rhs = -source;
   for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
@@ -204,23 +204,22 @@ void assembleRows(const Geometry& g, const PpeStencil& stencil, const PpeInputs&
     }
 }
 
-/// With no Dirichlet condition anywhere (periodic box) the pressure is defined up to a
-/// constant and A is singular. Pinning one particle would dump the source's incompatibility
-/// onto that particle. Instead the source is made compatible (zero mean) and the diagonal is
-/// shifted by 1e-6 of its mean: the smallest non-zero eigenvalue of A is about
-/// (2 pi dx / L)^2 of the diagonal (1e-2 for 50 particles across), so the other modes change
-/// by about 1e-4 relative, while the constant mode, which takes up what is left of the
-/// source's incompatibility, stays bounded; scatterPressure removes it (zero mean).
-void regulariseNullSpace(PpeSystem& s) {
-  if (s.b.size() == 0)
-    return;
-  s.b.array() -= s.b.mean();
-  const double shift = 1e-6 * s.A.diagonal().cwiseAbs().mean();
-  for (Eigen::Index r = 0; r < s.A.rows(); ++r)
-    s.A.coeffRef(r, r) += shift;
-}
-
 } // namespace
+
+/// Pinning one particle would dump the source's incompatibility onto that particle. Instead
+/// the source is made compatible (zero mean) and the diagonal is shifted by 1e-6 of its mean:
+/// the smallest non-zero eigenvalue of A is about (2 pi dx / L)^2 of the diagonal (1e-2 for 50
+/// particles across), so the other modes change by about 1e-4 relative, while the constant
+/// mode, which takes up what is left of the source's incompatibility, stays bounded;
+/// scatterPressure removes it (zero mean).
+void regulariseConstantMode(SparseMatrix& A, Eigen::VectorXd& b) {
+  if (b.size() == 0)
+    return;
+  b.array() -= b.mean();
+  const double shift = 1e-6 * A.diagonal().cwiseAbs().mean();
+  for (Eigen::Index r = 0; r < A.rows(); ++r)
+    A.coeffRef(r, r) += shift;
+}
 
 void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
                  std::span<const double> source, PpeSystem& s) {
@@ -230,7 +229,7 @@ void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& 
   s.b.resize(static_cast<Eigen::Index>(s.particle_of.size()));
   assembleRows(g, stencil, in, source, s);
   if (s.pinned)
-    regulariseNullSpace(s);
+    regulariseConstantMode(s.A, s.b);
 }
 
 void scatterPressure(const PpeSystem& s, const PpeInputs& in, const Eigen::VectorXd& x,

@@ -50,11 +50,11 @@ struct PpeInputs {
 };
 
 struct PpeSystem {
-  SparseMatrix A;   ///< -lap (positive diagonal), unknowns only
+  SparseMatrix A;    ///< -lap (positive diagonal), unknowns only
   Eigen::VectorXd b; ///< -source plus the dummy particles' hydrostatic parts
   std::vector<PpeRole> role;
-  std::vector<std::int64_t> row_of;        ///< per particle: its row, or -1
-  std::vector<std::uint32_t> particle_of;  ///< per row: its particle
+  std::vector<std::int64_t> row_of;       ///< per particle: its row, or -1
+  std::vector<std::uint32_t> particle_of; ///< per row: its particle
   /// No Dirichlet condition anywhere (periodic box): zero-mean source, a 1e-6 diagonal
   /// shift, and a zero-mean pressure.
   bool pinned = false;
@@ -70,6 +70,11 @@ struct PpeSystem {
 /// Assembles A p = b for lap p = source (source per particle). Reuses `system`'s storage.
 void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
                  std::span<const double> source, PpeSystem& system);
+
+/// With no Dirichlet condition anywhere (periodic box) the pressure is defined up to a
+/// constant and A is singular: b made zero-mean and A's diagonal shifted by 1e-6 of its mean
+/// (the standard and the composite systems both).
+void regulariseConstantMode(SparseMatrix& A, Eigen::VectorXd& b);
 
 /// Pressures of all particles from the solution x: unknowns from x, Dirichlet 0, dummies
 /// from their wall particle. A system without Dirichlet condition is shifted to zero mean.
