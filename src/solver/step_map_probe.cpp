@@ -132,21 +132,22 @@ SurfaceStiffness surfaceStiffness(const CaseDefinition& def, const ParticleSet& 
   });
   const auto n = static_cast<Eigen::Index>(out.particles.size());
   const double dt = def.time.dt;
-  auto stepFrom = [&](std::int64_t moved) {
-    ParticleSet p = state;
-    if (moved >= 0)
-      p.position[out.particles[moved]].y() += size;
-    Simulation sim(def, std::move(p), reference_density);
-    sim.step();
+  // The vertical velocities (component 3 of stepped()'s four) after one step.
+  auto verticalVelocity = [&](const Eigen::VectorXd& next) {
     Eigen::VectorXd v(n);
     for (Eigen::Index a = 0; a < n; ++a)
-      v[a] = sim.state().velocity[out.particles[a]].y();
+      v[a] = next[4 * a + 3];
     return v;
   };
-  const Eigen::VectorXd base = stepFrom(-1);
+  const Eigen::VectorXd base =
+      verticalVelocity(stepped(def, state, reference_density, out.particles));
   out.accel_per_metre.resize(n, n);
   for (Eigen::Index c = 0; c < n; ++c) {
-    out.accel_per_metre.col(c) = (stepFrom(c) - base) / (size * dt);
+    ParticleSet p = state;
+    p.position[out.particles[static_cast<std::size_t>(c)]].y() += size;
+    const Eigen::VectorXd moved =
+        verticalVelocity(stepped(def, std::move(p), reference_density, out.particles));
+    out.accel_per_metre.col(c) = (moved - base) / (size * dt);
     if (progress)
       progress(static_cast<std::size_t>(c + 1), static_cast<std::size_t>(n));
   }

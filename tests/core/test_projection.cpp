@@ -111,14 +111,7 @@ TEST_CASE("projection probe: the paper's projection amplifies on disordered part
 TEST_CASE("composite projection with the compatible kernel in a periodic box: the directions "
           "with no Dirichlet or wall particle are regularised, and the Taylor-Green vortex runs",
           "[projection]") {
-  CaseDefinition d;
-  d.name = "periodic compatible test";
-  d.dx = 0.1;
-  d.fluid.push_back({Vec2::Zero(), Vec2(1.0, 1.0)});
-  d.periodic = Periodicity{true, true, Vec2::Zero(), Vec2(1.0, 1.0)};
-  d.domain_lo = Vec2::Zero();
-  d.domain_hi = Vec2(1.0, 1.0);
-  d.scheme.surface.method = SurfaceMethod::None;
+  CaseDefinition d = test::periodicBoxCase(0.1);
   d.initial.velocity = InitialVelocity::TaylorGreen;
   d.initial.pressure = InitialPressure::TaylorGreen;
   d.initial.speed = 1.0;

@@ -83,14 +83,7 @@ TEST_CASE("the density-invariance reference is the lattice's kernel sum, whateve
 
 TEST_CASE("shifting.reference_speed shifts disordered water at rest; without it nothing moves",
           "[solver][shifting]") {
-  CaseDefinition d;
-  d.name = "shifting floor test";
-  d.dx = 0.05;
-  d.fluid.push_back({Vec2::Zero(), Vec2(1.0, 1.0)});
-  d.periodic = Periodicity{true, true, Vec2::Zero(), Vec2(1.0, 1.0)};
-  d.domain_lo = Vec2::Zero();
-  d.domain_hi = Vec2(1.0, 1.0);
-  d.scheme.surface.method = SurfaceMethod::None;
+  CaseDefinition d = test::periodicBoxCase(0.05);
   d.scheme.shifting.enabled = true;
   d.initial.disorder = 0.25;
   d.time.dt = 1e-3;

@@ -25,6 +25,19 @@ inline CaseDefinition rotatingSquareCase(double dx) {
   return d;
 }
 
+/// A unit box of fluid, periodic both ways (no surface, no wall: surface detection off).
+inline CaseDefinition periodicBoxCase(double dx) {
+  CaseDefinition d;
+  d.name = "periodic box test";
+  d.dx = dx;
+  d.fluid.push_back({Vec2::Zero(), Vec2(1.0, 1.0)});
+  d.periodic = Periodicity{true, true, Vec2::Zero(), Vec2(1.0, 1.0)};
+  d.domain_lo = Vec2::Zero();
+  d.domain_hi = Vec2(1.0, 1.0);
+  d.scheme.surface.method = SurfaceMethod::None;
+  return d;
+}
+
 /// Still water at rest in an open tank (walls at x = 0 and width, floor at y = 0, 0.4 m
 /// high), hydrostatic pressure, gravity, dt 1e-3 s.
 inline CaseDefinition hydrostaticTankCase(double dx, double width = 0.4, double depth = 0.25) {
@@ -59,8 +72,8 @@ inline std::vector<Vec2> lattice(int nx, int ny, double dx, double perturbation 
 struct Quadratic {
   double c = 0.3, gx = 2.0, gy = -3.0, hxx = 1.4, hyy = 0.8, hxy = -1.1;
   double operator()(const Vec2& r) const {
-    return c + gx * r.x() + gy * r.y() +
-           0.5 * (hxx * r.x() * r.x() + hyy * r.y() * r.y()) + hxy * r.x() * r.y();
+    return c + gx * r.x() + gy * r.y() + 0.5 * (hxx * r.x() * r.x() + hyy * r.y() * r.y()) +
+           hxy * r.x() * r.y();
   }
   Vec2 gradient(const Vec2& r) const {
     return {gx + hxx * r.x() + hxy * r.y(), gy + hyy * r.y() + hxy * r.x()};
