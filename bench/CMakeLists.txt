@@ -6,6 +6,14 @@ isph2_set_warnings(isph2_bench_operators)
 add_executable(isph2_bench_kernel_sensitivity kernel_sensitivity.cpp)
 target_link_libraries(isph2_bench_kernel_sensitivity PRIVATE isph2_core)
 isph2_set_warnings(isph2_bench_kernel_sensitivity)
+# The memory-bandwidth reference of bench/bandwidth.py: a STREAM-like triad, 1 and 2 threads.
+add_executable(isph2_bench_stream_triad stream_triad.cpp)
+target_link_libraries(isph2_bench_stream_triad PRIVATE OpenMP::OpenMP_CXX)
+isph2_set_warnings(isph2_bench_stream_triad)
+# Particles, neighbour pairs and PPE non-zeros of a checkpoint (the sizes bandwidth.py needs).
+add_executable(isph2_bench_layout_counts layout_counts.cpp)
+target_link_libraries(isph2_bench_layout_counts PRIVATE isph2_io)
+isph2_set_warnings(isph2_bench_layout_counts)
 
 # Smoke test of the trade study (bench/trade_study.py --quick on the smallest problem: the
 # operator table and two short hydrostatic runs, a few seconds): the script drives both
