@@ -6,6 +6,7 @@ of this script (the machine is shared: compare the ratios).
   /usr/bin/python3 bench/quadratic_projection.py          # every run below (about 6 min)
   /usr/bin/python3 bench/quadratic_projection.py --only taylor_green hydrostatic
   /usr/bin/python3 bench/quadratic_projection.py --noise-damping 6   # a third row per case
+  /usr/bin/python3 bench/quadratic_projection.py --quartic   # and scheme.projection = quartic
 
 Each case runs with `--set scheme.projection=single` and then `quadratic`, one process at a
 time, `nice`, OMP_NUM_THREADS=1, OMP_WAIT_POLICY=passive. Figures per run:
@@ -101,6 +102,8 @@ def main():
     ap.add_argument("--only", nargs="+", choices=sorted(RUNS), default=list(RUNS))
     ap.add_argument("--noise-damping", type=float, default=0.0, metavar="LAMBDA",
                     help="also run the quadratic projection with scheme.noise_damping = LAMBDA")
+    ap.add_argument("--quartic", action="store_true",
+                    help="also run scheme.projection = quartic (three further solves per step)")
     ap.add_argument("--isph2", default=os.path.join(ROOT, "build", "bin", "isph2"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "quadratic_projection"))
     a = ap.parse_args()
@@ -113,6 +116,8 @@ def main():
         single = run(a.isph2, name, "single", a.out)
         quadratic = run(a.isph2, name, "quadratic", a.out)
         results = [("single", single), ("quadratic", quadratic)]
+        if a.quartic:
+            results.append(("quartic", run(a.isph2, name, "quartic", a.out)))
         if a.noise_damping > 0:
             results.append(("quadratic + noise damping %g" % a.noise_damping,
                             run(a.isph2, name, "quadratic", a.out, a.noise_damping)))

@@ -72,6 +72,11 @@ void printSpectrum(const ProjectionProbe& probe, const AnalyseOptions& options) 
   if (r.norm2 >= 0)
     std::printf(", |P|_2 = %.4g", r.norm2);
   std::printf("\n");
+  if (r.unconverged > 0 && r.method == "arnoldi")
+    std::printf("  Arnoldi did not converge in %d of its 2 searches: the radius above is only of "
+                "the eigenvalues that converged (0 if none); --dense-limit N computes every "
+                "eigenvalue\n",
+                r.unconverged);
   for (std::size_t k = 0; k < r.leading.size(); ++k) {
     printMode(probe, k, r.leading[k], r.modes[k]);
     if (!options.mode_csv.empty())

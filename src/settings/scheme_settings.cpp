@@ -24,8 +24,9 @@ constexpr EnumNames<DivergenceForm, 8> divergences{
      {DivergenceForm::AdjointConsistent, "adjoint_consistent"},
      {DivergenceForm::AdjointInterior, "adjoint_interior"},
      {DivergenceForm::Compatible, "compatible"}}};
-constexpr EnumNames<ProjectionForm, 2> projection_forms{
-    {{ProjectionForm::Single, "single"}, {ProjectionForm::Quadratic, "quadratic"}}};
+constexpr EnumNames<ProjectionForm, 3> projection_forms{{{ProjectionForm::Single, "single"},
+                                                         {ProjectionForm::Quadratic, "quadratic"},
+                                                         {ProjectionForm::Quartic, "quartic"}}};
 constexpr EnumNames<PressureGradientForm, 2> gradient_forms{
     {{PressureGradientForm::Difference, "difference"},
      {PressureGradientForm::Symmetric, "symmetric"}}};
@@ -179,9 +180,10 @@ void SchemeSettings::validate() const {
                                 "= \"difference\", scheme.gradient_kernel = \"standard\", "
                                 "\"corrected\" or \"compatible\" and a difference-form "
                                 "divergence (standard, corrected, near_surface or compatible)");
-  if (ppe.projection == ProjectionForm::Quadratic &&
+  if (ppe.projection != ProjectionForm::Single &&
       (ppe.laplacian == PpeLaplacian::Composite || ppe.laplacian == PpeLaplacian::Exact))
-    throw std::invalid_argument("scheme.projection = \"quadratic\" acts on the approximate "
+    throw std::invalid_argument("scheme.projection = \"" + name(ppe.projection) +
+                                "\" acts on the approximate "
                                 "projection of the sph2 or morris PPE; the \"" +
                                 name(ppe.laplacian) + "\" one is already idempotent");
   if (ppe.divergence == DivergenceForm::Compatible &&

@@ -37,8 +37,10 @@ enum class PressureGradientForm { Difference, Symmetric };
 /// same PPE matrix on the residual divergence whose gradient is added back. Each eigenvalue
 /// 1 - mu of P becomes 1 - mu^2: the disordered particles' modes with mu slightly below 0
 /// (|1 - mu| up to 1.014 per step) decay instead of growing (docs/projection_stability.md).
+/// Quartic is (I - Q^4) v*, three further solves: (I + Q + Q^2 + Q^3) P v*; 1 - mu^4 also
+/// keeps the nearly imaginary mu, which 1 - mu^2 lets grow by |mu|^2, from growing.
 /// New values go last.
-enum class ProjectionForm { Single, Quadratic };
+enum class ProjectionForm { Single, Quadratic, Quartic };
 /// Kernel gradient used by the difference-form pressure gradient (eq. 10).
 /// New kernels go last. Compatible: operators/compatible_kernel.hpp (G and its adjoint
 /// divergence both consistent).

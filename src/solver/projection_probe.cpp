@@ -75,11 +75,21 @@ Eigen::VectorXd ProjectionProbe::divergence(const Eigen::VectorXd& v) const {
 }
 
 void ProjectionProbe::apply(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
-  if (f_.def.scheme.ppe.projection == ProjectionForm::Quadratic) { // 2 P - P^2, the guard in each
+  const ProjectionForm form = f_.def.scheme.ppe.projection;
+  if (form == ProjectionForm::Quadratic) { // 2 P - P^2, the guard in each
     Eigen::VectorXd p1, p2;
     applyOnce(v, p1);
     applyOnce(p1, p2);
     out = 2.0 * p1 - p2;
+    return;
+  }
+  if (form == ProjectionForm::Quartic) { // I - (I - P)^4, the guard in each P
+    Eigen::VectorXd q = v, pq;
+    for (int k = 0; k < 4; ++k) {
+      applyOnce(q, pq);
+      q -= pq;
+    }
+    out = v - q;
     return;
   }
   applyOnce(v, out);
@@ -265,6 +275,9 @@ void arnoldi(const ProjectionProbe& probe, double shift, Spectra::SortRule rule,
   Spectra::GenEigsSolver<SpectraOp> eigs(op, nev, ncv);
   eigs.init();
   eigs.compute(rule, 3000, 1e-10);
+  // Not converged: a dense cluster of eigenvalues at the searched end (the quartic
+  // projection's 1 - mu^4 near 1); what converged is still reported.
+  r.unconverged += eigs.info() != Spectra::CompInfo::Successful;
   const Eigen::VectorXcd values = eigs.eigenvalues();
   const Eigen::MatrixXcd vectors = eigs.eigenvectors();
   for (Eigen::Index k = 0; k < values.size(); ++k) {

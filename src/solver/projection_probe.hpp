@@ -95,6 +95,9 @@ struct SpectrumReport {
   std::size_t above_one = 0;                 ///< eigenvalues with |lambda| > 1 + 1e-6 (Arnoldi: of
                                              ///< those it found)
   double norm2 = -1;                         ///< |P|_2 (dense only; -1 otherwise)
+  /// Arnoldi searches (of the two) that did not converge: their eigenvalues are missing,
+  /// so `radius` is then only a lower bound (the dense part, when run, is exact).
+  int unconverged = 0;
   std::vector<std::complex<double>> leading; ///< largest |lambda| first
   std::vector<Eigen::VectorXcd> modes;       ///< their eigenvectors
 };

@@ -265,9 +265,10 @@ struct Simulation::Impl {
     Eigen::VectorXd x = gatherPressure(ppe, next.pressure);
     solveSystem(ppe.A, ppe.b, x);
     scatterPressure(ppe, ppeInputs(), x, next.pressure);
-    // The quadratic projection clamps the pressure it combines from two solves instead
-    // (correctVelocity): its second solve must see the first one's linear residual.
-    if (def.scheme.ppe.projection != ProjectionForm::Quadratic)
+    // The quadratic and quartic projections clamp the pressure they combine from several
+    // solves instead (correctVelocity): the further solves must see the first one's linear
+    // residual.
+    if (def.scheme.ppe.projection == ProjectionForm::Single)
       clampPressure();
   }
 
@@ -296,16 +297,17 @@ struct Simulation::Impl {
   /// v^{n+1} = v* - dt / rho grad p; r^{n+1} = r^n + dt (v^{n+1} + XSPH).
   void correctVelocity(std::vector<std::pair<std::uint32_t, Vec2>>* guard = nullptr) {
     PhaseTimer t(diag.seconds.correct);
-    const bool quadratic = def.scheme.ppe.projection == ProjectionForm::Quadratic;
+    const bool polynomial = def.scheme.ppe.projection != ProjectionForm::Single;
     std::vector<Vec2> predicted;
-    if (quadratic)
+    if (polynomial)
       predicted = next.velocity;
     subtractPressureGradient();
     stopAtWalls(guard);
-    // Quadratic (timed as s_correct): v^{n+1} = v* - dt/rho G (p - p'), p' from the residual
-    // of v* - dt/rho G p; the clamps act on p - p' (a clamped p would leave a residual the
-    // linear map has not). With p unchanged and no clamp, v^{n+1} is already there.
-    if (quadratic && (subtractResidualPressure() || clampsPressure())) {
+    // Quadratic and quartic (timed as s_correct): v^{n+1} = v* - dt/rho G (p - p_0 - ...),
+    // the p_k from the residual of v* - dt/rho G p; the clamps act on the combined pressure
+    // (a clamped p would leave a residual the linear map has not). With p unchanged and no
+    // clamp, v^{n+1} is already there.
+    if (polynomial && (subtractResidualPressures() || clampsPressure())) {
       clampPressure();
       next.velocity = std::move(predicted);
       subtractPressureGradient();
@@ -326,22 +328,53 @@ struct Simulation::Impl {
 
   /// v -= dt/rho G p at fluid particles.
   void subtractPressureGradient() {
-    const auto grad = pressureGradient(geometry, sph2_needed ? &sph2 : nullptr,
-                                       def.scheme.pressure_gradient, def.scheme.gradient_kernel,
-                                       next.pressure, next.mass, next.density, compatible.K);
+    const std::vector<Vec2> grad = pressureGradientOf(next.pressure);
     for (std::size_t i = 0; i < next.size(); ++i)
       if (next.kind[i] == Kind::Fluid)
         next.velocity[i] -= plan.dt / next.density[i] * grad[i];
   }
 
-  /// The quadratic projection's second solve: A p' = -(rho0/dt) D v on the projected v, with
-  /// the same matrix and homogeneous wall, dummy and surface rows (the affine parts, gravity
-  /// and the density term, were the first solve's); p becomes p - p'. The velocity
-  /// v* - dt/rho G (p - p') = (I + Q)(I - Q) v* = (I - Q^2) v* follows. False when p' = 0
-  /// already meets the first solve's accuracy (p unchanged).
-  bool subtractResidualPressure() {
-    const std::vector<double> div =
-        velocityDivergence(geometry, def.scheme, next.velocity, divergenceInputs());
+  /// The step's pressure gradient G p of a pressure field (per particle).
+  std::vector<Vec2> pressureGradientOf(std::span<const double> pressure) const {
+    return pressureGradient(geometry, sph2_needed ? &sph2 : nullptr, def.scheme.pressure_gradient,
+                            def.scheme.gradient_kernel, pressure, next.mass, next.density,
+                            compatible.K);
+  }
+
+  /// The quadratic and quartic projections' further solves. With Q = dt/rho G A^-1 (rho/dt) D
+  /// (the homogeneous part of one solve and its gradient: gravity, wall and density terms were
+  /// the first solve's) and z_0 = P v* the projected velocity, z_k = Q z_{k-1}: each solve
+  /// A p_k = -(rho0/dt) D z_k with the same matrix and homogeneous wall, dummy and surface rows
+  /// gives z_{k+1} = dt/rho G p_k, and p becomes p - p_0 - ... - p_{m-2}, so that
+  /// v* - dt/rho G p = z_0 + ... + z_{m-1} = (I + Q + ... + Q^{m-1}) P v* = (I - Q^m) v*
+  /// (m = 2 quadratic, 4 quartic). False when p_0 = 0 already meets the first solve's
+  /// accuracy (p unchanged); the chain stops where a p_k does.
+  bool subtractResidualPressures() {
+    const int further = def.scheme.ppe.projection == ProjectionForm::Quartic ? 3 : 1;
+    std::vector<Vec2> z = next.velocity;
+    bool changed = false;
+    for (int k = 0; k < further; ++k) {
+      std::vector<double> p;
+      if (!residualPressure(z, p))
+        break;
+      for (std::size_t i = 0; i < next.size(); ++i)
+        next.pressure[i] -= p[i];
+      changed = true;
+      if (k + 1 == further)
+        break;
+      const std::vector<Vec2> grad = pressureGradientOf(p); // z_{k+1}: a correction, walls 0
+      for (std::size_t i = 0; i < next.size(); ++i)
+        z[i] = next.kind[i] == Kind::Fluid ? Vec2(plan.dt / next.density[i] * grad[i])
+                                           : Vec2::Zero();
+    }
+    return changed;
+  }
+
+  /// p with A p = -(rho0/dt) D z on homogeneous rows; false when p = 0 already meets the
+  /// first solve's accuracy, tolerance |b_1| (not relative to this right-hand side: on still
+  /// water at rest it is round-off, and 0 is already accurate).
+  bool residualPressure(const std::vector<Vec2>& z, std::vector<double>& p) {
+    const std::vector<double> div = velocityDivergence(geometry, def.scheme, z, divergenceInputs());
     Eigen::VectorXd b = Eigen::VectorXd::Zero(ppe.A.rows());
     for (std::size_t r = 0; r < ppe.particle_of.size(); ++r) {
       const std::uint32_t i = ppe.particle_of[r];
@@ -350,26 +383,22 @@ struct Simulation::Impl {
     }
     if (ppe.pinned) // as regulariseConstantMode made the first right-hand side: consistent
       b.array() -= b.mean();
-    // p' is needed to the first solve's own accuracy, tolerance |b_1|, not relative to this
-    // right-hand side: on still water at rest it is round-off, and 0 is already accurate.
     const double tolerance = def.scheme.solver.tolerance;
     const double relative = tolerance * ppe.b.norm() / b.norm();
     if (!(relative < 1.0))
       return false;
     Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
-    const int first_iterations = diag.ppe_iterations;
     solver->setTolerance(std::max(tolerance, relative));
     const SolveReport report = solver->solve(b, x); // the factorisation of the first solve
     solver->setTolerance(tolerance);
-    diag.ppe_iterations = first_iterations + report.iterations;
+    diag.ppe_iterations += report.iterations;
     diag.ppe_converged = diag.ppe_converged && report.converged;
-    failUnlessConverged(report, " (quadratic projection's second solve)");
-    std::vector<double> p(next.size(), 0.0);
+    failUnlessConverged(report, " (" + name(def.scheme.ppe.projection) +
+                                    " projection's further solve)");
+    p.assign(next.size(), 0.0);
     PpeInputs homogeneous = ppeInputs(); // dummies copy their wall, no hydrostatic offset
     homogeneous.gravity.reset();
     scatterPressure(ppe, homogeneous, x, p);
-    for (std::size_t i = 0; i < next.size(); ++i)
-      next.pressure[i] -= p[i];
     return true;
   }
 

@@ -183,3 +183,50 @@ TEST_CASE("quadratic projection in a periodic box: the second solve's right-hand
   INFO("kinetic energy after 19 steps / after 1: single " << single << ", quadratic " << quadratic);
   CHECK(std::abs(quadratic - single) < 0.01 * single);
 }
+
+TEST_CASE("quartic projection: on the disordered square no eigenvalue exceeds 1 + 1e-6 (the "
+          "quadratic one leaves a complex pair above), rigid motions are kept",
+          "[projection]") {
+  CaseDefinition d = rotatingSquare(0.05, 0.25);
+  d.scheme.solver.kind = LinearSolverKind::Umfpack;
+  d.scheme.ppe.projection = ProjectionForm::Quadratic;
+  const SpectrumReport quadratic = projectionSpectrum(probeAtStart(d), 0, 2000); // dense only
+  d.scheme.ppe.projection = ProjectionForm::Quartic;
+  const ProjectionProbe quartic = probeAtStart(d);
+  const SpectrumReport r = projectionSpectrum(quartic, 0, 2000);
+  const ProjectionQuality q = projectionQuality(quartic);
+  INFO("quadratic: radius " << quadratic.radius << " (" << quadratic.above_one
+                            << " above 1 + 1e-6); quartic: " << r.radius << " (" << r.above_one
+                            << ")");
+  // Measured: quadratic 1.0000023 (10 above), quartic 1.00000000 (0 above): 1 - mu^4 is below
+  // 1 for small real and small imaginary mu alike.
+  CHECK(quadratic.above_one > 0);
+  CHECK(r.above_one == 0);
+  CHECK(r.radius <= 1.0 + 1e-6);
+  CHECK(q.uniform_change < 1e-12);
+  CHECK(q.rotation_change < 1e-12);
+}
+
+TEST_CASE("quartic projection: one step of the time loop applies I - (I - P)^4 to v*, as the "
+          "probe's linear map does",
+          "[projection]") {
+  CaseDefinition d = taylorGreenBox(0.1); // periodic: no walls, so no wall guard in P
+  d.scheme.solver.kind = LinearSolverKind::Umfpack;
+  d.scheme.ppe.projection = ProjectionForm::Quartic;
+  Simulation sim(d, buildParticles(d));
+  const ProjectionProbe probe(sim.freezeProjection()); // the state is left as it was
+  const Eigen::VectorXd predicted = probe.gather(probe.frozen().state.velocity);
+  Eigen::VectorXd quartic, once;
+  probe.apply(predicted, quartic);
+  CaseDefinition single = d;
+  single.scheme.ppe.projection = ProjectionForm::Single;
+  probeAtStart(single).apply(predicted, once);
+  sim.step();
+  const Eigen::VectorXd stepped = probe.gather(sim.state().velocity);
+  const double error = (stepped - quartic).norm() / quartic.norm();
+  const double against_single = (stepped - once).norm() / quartic.norm();
+  INFO("step against the probe's quartic map " << error << ", against its single projection "
+                                               << against_single);
+  CHECK(error < 1e-8);
+  CHECK(against_single > 1e-4); // the comparison can tell the forms apart
+}

@@ -60,7 +60,7 @@ TEST_CASE("step: every scheme part the case files know is selectable, in the cor
     st->SetGradientKernel(v);
     CHECK(st->GetGradientKernelAsString() == isph2::name(static_cast<isph2::GradientKernel>(v)));
   }
-  for (int v = 0; v <= 1; ++v) {
+  for (int v = 0; v <= 2; ++v) {
     st->SetProjection(v);
     CHECK(st->GetProjectionAsString() == isph2::name(static_cast<isph2::ProjectionForm>(v)));
   }

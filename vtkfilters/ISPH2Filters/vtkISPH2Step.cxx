@@ -68,7 +68,7 @@ const std::vector<std::string>& PartNames(int part)
     Names<isph2::GradientKernel>(4, isph2::name), Names<isph2::ViscousLaplacian>(2, isph2::name),
     Names<isph2::SurfaceMethod>(4, isph2::surfaceMethodName),
     Names<isph2::LinearSolverKind>(7, isph2::name), { "off", "on" },
-    Names<isph2::ProjectionForm>(2, isph2::name)
+    Names<isph2::ProjectionForm>(3, isph2::name)
   };
   return names[part];
 }

@@ -152,9 +152,10 @@ public:
   ///@}
 
   ///@{
-  /// How the projection is applied: -1 case, 0 single, 1 quadratic (scheme.projection).
+  /// How the projection is applied: -1 case, 0 single, 1 quadratic, 2 quartic
+  /// (scheme.projection).
   /// Default -1.
-  vtkSetClampMacro(Projection, int, FROM_CASE, 1);
+  vtkSetClampMacro(Projection, int, FROM_CASE, 2);
   vtkGetMacro(Projection, int);
   const char* GetProjectionAsString();
   ///@}

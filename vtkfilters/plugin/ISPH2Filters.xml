@@ -220,8 +220,9 @@
           <Entry value="-1" text="case"/>
           <Entry value="0" text="single"/>
           <Entry value="1" text="quadratic"/>
+          <Entry value="2" text="quartic"/>
         </EnumerationDomain>
-        <Documentation>How the projection is applied (scheme.projection); case keeps the case's choice. quadratic: (2P - P^2), a second solve per step, so that disordered particles' projection modes decay instead of growing (docs/projection_stability.md).</Documentation>
+        <Documentation>How the projection is applied (scheme.projection); case keeps the case's choice. quadratic: (2P - P^2), a second solve per step, so that disordered particles' projection modes decay instead of growing; quartic: I - (I - P)^4, three further solves, which also keeps the nearly imaginary modes that quadratic lets grow by 1e-6 per step from growing (docs/projection_stability.md).</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="NoiseDamping" label="Noise Damping" command="SetNoiseDamping"
