@@ -19,6 +19,11 @@ add_test(NAME "python: every case-loader bad input is a VTK error (pvpython)"
          COMMAND "${_launch}/isph2-pvpython" "${_here}/test_bad_case_inputs.py"
                  "${PROJECT_SOURCE_DIR}/tests/cases/bad_inputs.txt"
                  "${PROJECT_SOURCE_DIR}/cases/hydrostatic.toml" "${_out}/bad_case_inputs")
+# scripts/isolated_particles.py (the surge tip's spray count) on a run whose answer is known.
+add_test(NAME "python: isolated-particle count of a lattice tank at rest"
+         COMMAND "${_launch}/isph2-python" "${_here}/test_isolated_particles.py"
+                 "${_launch}/isph2" "${PROJECT_SOURCE_DIR}/scripts/isolated_particles.py"
+                 "${PROJECT_SOURCE_DIR}/cases/hydrostatic.toml" "${_out}/isolated_particles")
 add_test(NAME "python: XML defaults match C++ defaults"
          COMMAND "${_launch}/isph2-python" "${_here}/test_xml_defaults.py")
 
