@@ -237,8 +237,9 @@ template <class S> void validatePart(const char* section, const S& settings) {
 DtLimits dtLimits(const CaseDefinition& def, double max_speed) {
   const double inf = std::numeric_limits<double>::infinity();
   const double h = def.scheme.h_over_dx * def.dx;
-  // The noise damping is an explicit viscosity too (scheme.noise_damping h^2).
-  const double nu = def.physics.kinematic_viscosity + def.scheme.noise_damping * h * h;
+  // The physical viscosity only: the noise damping substeps itself within its own limit
+  // (Simulation's noiseDampingRate).
+  const double nu = def.physics.kinematic_viscosity;
   DtLimits l;
   l.cfl = max_speed > 0.0 ? def.time.cfl * h / max_speed : inf;
   l.viscous = nu > 0.0 ? def.time.viscous * h * h / nu : inf;
@@ -264,7 +265,7 @@ void CaseDefinition::validate() const {
   validateFluidCounts(*this);
   validatePeriodic(*this);
   validatePhysicsAndInitial(*this);
-  validatePart("scheme", scheme); // before the time step: its limits use scheme.noise_damping
+  validatePart("scheme", scheme); // before the time step
   validateTimeStep(*this);
   validateDomainAndOutput(*this);
   validatePart("physics", physics);

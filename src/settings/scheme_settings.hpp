@@ -176,7 +176,8 @@ struct SchemeSettings {
   /// its local linear field (physics/momentum.hpp noiseViscousAcceleration). It leaves
   /// uniform flow, rigid rotation and every linear field alone and damps particle-scale
   /// noise at about noise_damping per second: on disordered particles the projection pumps
-  /// energy into such modes near the free surface (docs/projection_stability.md).
+  /// energy into such modes near the free surface (docs/projection_stability.md). Explicit,
+  /// substepped where dt is above its own limit 0.125 / noise_damping (solver/simulation.cpp).
   double noise_damping = 0.0;
   SurfaceSettings surface;
   LinearSolverSettings solver;

@@ -145,8 +145,7 @@ struct Simulation::Impl {
                                   def.scheme.viscous_laplacian, def.physics.kinematic_viscosity,
                                   def.physics.no_slip, next.velocity, next.kind);
     if (noise_nu > 0.0) {
-      const std::vector<Vec2> noise =
-          noiseViscousAcceleration(geometry, noise_nu, next.velocity, next.kind);
+      const std::vector<Vec2> noise = noiseDampingRate();
       if (accel.empty())
         accel = noise;
       else
@@ -162,6 +161,31 @@ struct Simulation::Impl {
       if (def.physics.gravity)
         next.velocity[i] += dt * *def.physics.gravity;
     }
+  }
+
+  /// The noise damping's acceleration nu_n N v^n, or where dt is above its own explicit
+  /// limit time.viscous h^2 / nu_n (6.25 ms at lambda 20, whatever the resolution) the mean
+  /// rate of n = ceil(dt / limit) substeps of dt / n, each within the limit, on the geometry
+  /// at r^n: the damping is a stabiliser, and its limit must not stop a run whose physics
+  /// allows a larger step (the rotating square's dt 0.01-0.1 s were rejected before).
+  std::vector<Vec2> noiseDampingRate() const {
+    const double h = def.scheme.h_over_dx * def.dx, dt = plan.dt;
+    const double limit = def.time.viscous * h * h / noise_nu;
+    const int substeps = static_cast<int>(std::max(1.0, std::ceil(dt / limit)));
+    std::vector<Vec2> rate = noiseViscousAcceleration(geometry, noise_nu, next.velocity, next.kind);
+    if (substeps == 1)
+      return rate;
+    const double sub = dt / substeps;
+    std::vector<Vec2> w = next.velocity;
+    for (int k = 1; k <= substeps; ++k) {
+      for (std::size_t i = 0; i < w.size(); ++i)
+        w[i] += sub * rate[i]; // rate is 0 off the fluid
+      if (k < substeps)
+        rate = noiseViscousAcceleration(geometry, noise_nu, w, next.kind);
+    }
+    for (std::size_t i = 0; i < w.size(); ++i)
+      rate[i] = (w[i] - next.velocity[i]) / dt;
+    return rate;
   }
 
   /// r* = r^n + dt v*.

@@ -330,17 +330,32 @@ TEST_CASE("step: Noise Damping reaches the run's case, -1 keeps the case's", "[v
   CHECK(defaults->GetNoiseDamping() == -1.0);
   defaults->SetNoiseDamping(-5.0);
   CHECK(defaults->GetNoiseDamping() == -1.0); // clamped: -1 is "the case's"
-  // So strong a damping that its viscous limit (0.125 h^2 / (lambda h^2) = 1.25e-7 s) rejects
-  // the case's dt: the setting is in the case the step runs.
-  auto s = hydrostaticSource(0.05);
+  // The Taylor-Green vortex on 10 x 10 particles: its sine field is not linear over a kernel
+  // support, so a strong damping takes kinetic energy out of it. lambda 1000 is far above
+  // the damping's explicit limit at the case's dt (0.125 / lambda = 1.25e-4 s against 2e-3
+  // s): it substeps instead of rejecting the run.
+  auto s = vtkSmartPointer<vtkISPH2Source>::New();
+  s->SetCaseFile(ISPH2_TEST_CASES_DIR "/taylor_green.toml");
+  s->SetParticleSpacing(0.1);
   auto st = stepOn(s);
-  st->SetNoiseDamping(1e6);
   auto catcher = vtkSmartPointer<ErrorCatcher>::New();
   st->AddObserver(vtkCommand::ErrorEvent, catcher);
-  outputAt(st.Get(), 0.05);
-  CHECK(catcher->count >= 1);
-  CHECK_THAT(catcher->last, Catch::Contains("viscous limit"));
+  const auto kinetic = [](vtkPolyData* pd) {
+    vtkDataArray* v = pd->GetPointData()->GetArray("velocity");
+    REQUIRE(v != nullptr);
+    double sum = 0.0;
+    for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
+      sum += v->GetComponent(i, 0) * v->GetComponent(i, 0) +
+             v->GetComponent(i, 1) * v->GetComponent(i, 1);
+    return sum;
+  };
   st->SetNoiseDamping(0.0);
-  auto out = outputAt(st.Get(), 0.05);
-  CHECK(isph2test::fieldValue(out, "step") == 50);
+  const double undamped = kinetic(outputAt(st.Get(), 0.02));
+  st->SetNoiseDamping(1000.0);
+  auto out = outputAt(st.Get(), 0.02);
+  const double damped = kinetic(out);
+  INFO("sum |v|^2 after 10 steps: lambda 0 " << undamped << ", lambda 1000 " << damped);
+  CHECK(catcher->count == 0);
+  CHECK(isph2test::fieldValue(out, "step") == 10);
+  CHECK(damped < (1.0 - 1e-3) * undamped);
 }
