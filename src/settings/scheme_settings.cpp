@@ -154,6 +154,11 @@ void SchemeSettings::validate() const {
     fail("resolution.h_over_dx", h_over_dx, "must be in [1, 3]");
   if (!(noise_damping >= 0.0 && std::isfinite(noise_damping)))
     fail("scheme.noise_damping", noise_damping, "must be finite and >= 0 [1/s]");
+  // Its explicit substeps, dt / (0.125 / lambda) per step, stay few: at 1e4 and dt 0.01 s, 800.
+  if (noise_damping > 1e4)
+    fail("scheme.noise_damping", noise_damping,
+         "must be <= 10000 [1/s] (the damping substeps at 0.125 / lambda s; measured useful "
+         "values are 6-20)");
   ppe.validate();
   surface.validate();
   solver.validate();
