@@ -76,23 +76,18 @@ Eigen::VectorXd ProjectionProbe::divergence(const Eigen::VectorXd& v) const {
 
 void ProjectionProbe::apply(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
   const ProjectionForm form = f_.def.scheme.ppe.projection;
-  if (form == ProjectionForm::Quadratic) { // 2 P - P^2, the guard in each
-    Eigen::VectorXd p1, p2;
-    applyOnce(v, p1);
-    applyOnce(p1, p2);
-    out = 2.0 * p1 - p2;
+  if (form == ProjectionForm::Single) {
+    applyOnce(v, out);
     return;
   }
-  if (form == ProjectionForm::Quartic) { // I - (I - P)^4, the guard in each P
-    Eigen::VectorXd q = v, pq;
-    for (int k = 0; k < 4; ++k) {
-      applyOnce(q, pq);
-      q -= pq;
-    }
-    out = v - q;
-    return;
+  // I - (I - P)^m, the guard in each P: 2 P - P^2 for the quadratic form (m = 2), m = 4 quartic.
+  const int power = form == ProjectionForm::Quartic ? 4 : 2;
+  Eigen::VectorXd q = v, pq;
+  for (int k = 0; k < power; ++k) {
+    applyOnce(q, pq);
+    q -= pq;
   }
-  applyOnce(v, out);
+  out = v - q;
 }
 
 void ProjectionProbe::applyOnce(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
