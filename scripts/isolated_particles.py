@@ -16,7 +16,7 @@ import os
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkStaticPointLocator
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
@@ -27,9 +27,10 @@ def isolated_count(points, distance):
     """Points whose nearest other point is farther than `distance` (a locator query each)."""
     if len(points) < 2:
         return len(points)
+    xyz = np.zeros((len(points), 3))
+    xyz[:, :2] = points
     vtk_points = vtkPoints()
-    for p in points:
-        vtk_points.InsertNextPoint(p[0], p[1], 0.0)
+    vtk_points.SetData(numpy_to_vtk(xyz, deep=True))
     data = vtkPolyData()
     data.SetPoints(vtk_points)
     locator = vtkStaticPointLocator()
