@@ -46,7 +46,8 @@ const std::map<std::string, std::vector<std::string>>& schema() {
                   "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
                   "min_L_condition", "min_M_rcond", "min_stencil_dominance", "eta2_factor",
                   "wall_approach_pressure", "clamp_negative_pressure", "surface_jump_factor",
-                  "surface_jump_min", "surface", "shifting", "noise_damping"}},
+                  "surface_jump_min", "surface", "shifting", "noise_damping",
+                  "noise_damping_form"}},
       {"scheme.surface",
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
       {"scheme.shifting", {"enabled", "coefficient", "max_fraction", "reference_speed"}},
@@ -369,6 +370,7 @@ void readScheme(const Reader& r, const table& root, CaseDefinition& d) {
   r.readEnum(*s, "scheme", "viscous_laplacian", c.viscous_laplacian, parseViscousLaplacian);
   r.read(*s, "scheme", "xsph", c.xsph.epsilon);
   r.read(*s, "scheme", "noise_damping", c.noise_damping);
+  r.readEnum(*s, "scheme", "noise_damping_form", c.noise_damping_form, parseNoiseDampingForm);
   r.read(*s, "scheme", "min_L_condition", c.geometry.min_L_condition);
   r.read(*s, "scheme", "min_M_rcond", c.sph2.min_M_rcond);
   r.read(*s, "scheme", "min_stencil_dominance", c.sph2.min_stencil_dominance);

@@ -121,6 +121,16 @@ std::vector<Vec2> noiseViscousAcceleration(const Geometry& g, double nu, std::sp
   return a;
 }
 
+std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm form, double lambda,
+                                           double h, std::span<const Vec2> v,
+                                           std::span<const Kind> kind) {
+  const double h2 = h * h;
+  if (form == NoiseDampingForm::Viscous)
+    return noiseViscousAcceleration(g, lambda * h2, v, kind);
+  const std::vector<Vec2> once = noiseViscousAcceleration(g, h2, v, kind);
+  return noiseViscousAcceleration(g, -lambda * h2, once, kind);
+}
+
 std::vector<Vec2> pressureGradient(const Geometry& g, const Sph2Geometry* sph2,
                                    PressureGradientForm form, GradientKernel kernel,
                                    std::span<const double> p, std::span<const double> mass,

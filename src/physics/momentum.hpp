@@ -28,6 +28,19 @@ std::vector<Vec2> viscousAcceleration(const Geometry& g, const Sph2Geometry* sph
 std::vector<Vec2> noiseViscousAcceleration(const Geometry& g, double nu, std::span<const Vec2> v,
                                            std::span<const Kind> kind);
 
+/// The noise damping of scheme.noise_damping = lambda [1/s] in the chosen form, with
+/// N~ = h^2 N (N: noiseViscousAcceleration per unit nu, so N~ is dimensionless):
+///   Viscous:    a = lambda N~ v          (nu_n = lambda h^2);
+///   Biharmonic: a = -lambda N~ (N~ v).
+/// N~ is symmetric to 0.15 % on disordered particles with real eigenvalues in about [-7.3, 0]
+/// (docs/projection_stability.md), so -N~^2 damps as well: at eigenvalue mu the rates are
+/// lambda |mu| and lambda mu^2. Particle-scale noise has |mu| of a few, a resolved flow's
+/// residual (its third-order content) about 1e-3, so the biharmonic form removes the second
+/// like its square: Taylor-Green's cost goes from a doubled error to none measurable.
+std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm form, double lambda,
+                                           double h, std::span<const Vec2> v,
+                                           std::span<const Kind> kind);
+
 /// grad p at every particle.
 /// Difference (eq. 10): sum_j V_j (p_j - p_i) K_ij with K the standard or corrected kernel
 /// gradient, or the SPH(2) gradient (which needs `sph2`), or the compatible kernel

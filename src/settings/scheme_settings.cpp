@@ -45,6 +45,8 @@ constexpr EnumNames<LinearSolverKind, 7> solvers{
      {LinearSolverKind::BicgstabAmg, "bicgstab_amg"}}};
 constexpr EnumNames<ViscousLaplacian, 2> viscous_laplacians{
     {{ViscousLaplacian::Sph2, "sph2"}, {ViscousLaplacian::Morris, "morris"}}};
+constexpr EnumNames<NoiseDampingForm, 2> noise_damping_forms{
+    {{NoiseDampingForm::Viscous, "viscous"}, {NoiseDampingForm::Biharmonic, "biharmonic"}}};
 
 [[noreturn]] void fail(const char* key, double value, const char* requirement) {
   throw std::invalid_argument(std::string(key) + " = " + std::to_string(value) + ": " +
@@ -94,6 +96,12 @@ std::string name(LinearSolverKind v) {
 }
 std::string name(ViscousLaplacian v) {
   return enumName(v, viscous_laplacians);
+}
+NoiseDampingForm parseNoiseDampingForm(std::string_view s) {
+  return parseEnumName(s, noise_damping_forms, "noise damping form");
+}
+std::string name(NoiseDampingForm v) {
+  return enumName(v, noise_damping_forms);
 }
 
 void PpeSettings::validate() const {

@@ -57,6 +57,11 @@ enum class LinearSolverKind {
 };
 /// Laplacian of velocity in the viscous term.
 enum class ViscousLaplacian { Sph2, Morris };
+/// The noise damping's operator: Viscous applies N (a viscosity on each pair's deviation from
+/// the local linear field), Biharmonic applies -N N / h^2-scaled (docs/projection_stability.md):
+/// N's eigenvalues are real and non-positive, so -N^2 damps too, but a smooth field's small
+/// residual is damped by its square.
+enum class NoiseDampingForm { Viscous, Biharmonic };
 
 /// Parse / print the names used in case files and on the command line. parse* throw
 /// std::invalid_argument naming the value and listing the accepted names.
@@ -67,6 +72,7 @@ ProjectionForm parseProjectionForm(std::string_view s);
 GradientKernel parseGradientKernel(std::string_view s);
 LinearSolverKind parseLinearSolverKind(std::string_view s);
 ViscousLaplacian parseViscousLaplacian(std::string_view s);
+NoiseDampingForm parseNoiseDampingForm(std::string_view s);
 std::string name(PpeLaplacian v);
 std::string name(DivergenceForm v);
 std::string name(PressureGradientForm v);
@@ -74,6 +80,7 @@ std::string name(ProjectionForm v);
 std::string name(GradientKernel v);
 std::string name(LinearSolverKind v);
 std::string name(ViscousLaplacian v);
+std::string name(NoiseDampingForm v);
 
 struct PpeSettings {
   PpeLaplacian laplacian = PpeLaplacian::Sph2;
@@ -179,6 +186,7 @@ struct SchemeSettings {
   /// energy into such modes near the free surface (docs/projection_stability.md). Explicit,
   /// substepped where dt is above its own limit 0.125 / noise_damping (solver/simulation.cpp).
   double noise_damping = 0.0;
+  NoiseDampingForm noise_damping_form = NoiseDampingForm::Viscous;
   SurfaceSettings surface;
   LinearSolverSettings solver;
   ShiftingSettings shifting;

@@ -71,7 +71,7 @@ struct Simulation::Impl {
   Kernel kernel;
   double w_dx, rho_ref = 0.0;
   bool viscous, sph2_needed;
-  double noise_nu; ///< scheme.noise_damping h^2 [m^2/s]; 0: off
+  bool noise_damping; ///< scheme.noise_damping > 0
   std::vector<std::int64_t> mirror;
   std::vector<Vec2> wall_normal;
   std::unique_ptr<LinearSolver> solver;
@@ -96,8 +96,8 @@ struct Simulation::Impl {
         kernel(makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx)),
         w_dx(std::visit([&](const auto& k) { return k.w(d.dx); }, kernel)),
         viscous(d.physics.kinematic_viscosity > 0.0), sph2_needed(needsSph2(d.scheme, viscous)),
-        noise_nu(d.scheme.noise_damping * std::pow(d.scheme.h_over_dx * d.dx, 2)),
-        mirror(dummyMirrors(state)), wall_normal(wallNormals(state, kernelSupport(kernel))),
+        noise_damping(d.scheme.noise_damping > 0.0), mirror(dummyMirrors(state)),
+        wall_normal(wallNormals(state, kernelSupport(kernel))),
         solver(makeLinearSolver(d.scheme.solver)),
         near_surface_det(
             d.scheme.surface.method == SurfaceMethod::None ? -1.0 : d.scheme.ppe.near_surface_det) {
@@ -137,14 +137,14 @@ struct Simulation::Impl {
   /// geometry at r^n.
   void predictVelocity() {
     std::vector<Vec2> accel;
-    if (viscous || noise_nu > 0.0)
+    if (viscous || noise_damping)
       updateNeighbours(next.position);
     PhaseTimer t(diag.seconds.predict);
     if (viscous)
       accel = viscousAcceleration(geometry, sph2_needed ? &sph2 : nullptr,
                                   def.scheme.viscous_laplacian, def.physics.kinematic_viscosity,
                                   def.physics.no_slip, next.velocity, next.kind);
-    if (noise_nu > 0.0) {
+    if (noise_damping) {
       const std::vector<Vec2> noise = noiseDampingRate();
       if (accel.empty())
         accel = noise;
@@ -163,16 +163,31 @@ struct Simulation::Impl {
     }
   }
 
-  /// The noise damping's acceleration nu_n N v^n, or where dt is above its own explicit
-  /// limit time.viscous h^2 / nu_n (6.25 ms at lambda 20, whatever the resolution) the mean
-  /// rate of n = ceil(dt / limit) substeps of dt / n, each within the limit, on the geometry
-  /// at r^n: the damping is a stabiliser, and its limit must not stop a run whose physics
-  /// allows a larger step (the rotating square's dt 0.01-0.1 s were rejected before).
+  /// The noise damping's acceleration on velocities w, geometry at r^n.
+  std::vector<Vec2> noiseRate(std::span<const Vec2> w) const {
+    return noiseDampingAcceleration(geometry, def.scheme.noise_damping_form,
+                                    def.scheme.noise_damping, def.scheme.h_over_dx * def.dx, w,
+                                    next.kind);
+  }
+
+  /// The explicit limit of noiseRate: time.viscous h^2 / nu_n = time.viscous / lambda for the
+  /// viscous form (its eigenvalues bounded by mu_b = 2 / time.viscous per unit lambda), and
+  /// 2 / (lambda mu_b^2) for the biharmonic one, whatever the resolution.
+  double noiseDampingLimit() const {
+    const double lambda = def.scheme.noise_damping, c = def.time.viscous;
+    return def.scheme.noise_damping_form == NoiseDampingForm::Viscous ? c / lambda
+                                                                      : c * c / (2.0 * lambda);
+  }
+
+  /// The noise damping's acceleration at v^n, or where dt is above its own explicit limit
+  /// (noiseDampingLimit: 6.25 ms for the viscous form at lambda 20) the mean rate of
+  /// n = ceil(dt / limit) substeps of dt / n, each within the limit, on the geometry at r^n:
+  /// the damping is a stabiliser, and its limit must not stop a run whose physics allows a
+  /// larger step (the rotating square's dt 0.01-0.1 s were rejected before).
   std::vector<Vec2> noiseDampingRate() const {
-    const double h = def.scheme.h_over_dx * def.dx, dt = plan.dt;
-    const double limit = def.time.viscous * h * h / noise_nu;
-    const int substeps = static_cast<int>(std::max(1.0, std::ceil(dt / limit)));
-    std::vector<Vec2> rate = noiseViscousAcceleration(geometry, noise_nu, next.velocity, next.kind);
+    const double dt = plan.dt;
+    const int substeps = static_cast<int>(std::max(1.0, std::ceil(dt / noiseDampingLimit())));
+    std::vector<Vec2> rate = noiseRate(next.velocity);
     if (substeps == 1)
       return rate;
     const double sub = dt / substeps;
@@ -181,7 +196,7 @@ struct Simulation::Impl {
       for (std::size_t i = 0; i < w.size(); ++i)
         w[i] += sub * rate[i]; // rate is 0 off the fluid
       if (k < substeps)
-        rate = noiseViscousAcceleration(geometry, noise_nu, w, next.kind);
+        rate = noiseRate(w);
     }
     for (std::size_t i = 0; i < w.size(); ++i)
       rate[i] = (w[i] - next.velocity[i]) / dt;

@@ -1,6 +1,6 @@
-// The noise damping (scheme.noise_damping, physics/momentum.hpp noiseViscousAcceleration): it
-// must leave every linear velocity field alone, conserve momentum and remove energy from
-// particle-scale noise.
+// The noise damping (scheme.noise_damping, physics/momentum.hpp noiseDampingAcceleration), in
+// both forms: it must leave every linear velocity field alone, conserve momentum and remove
+// energy from particle-scale noise; the biharmonic form must also spare a resolved flow.
 #include "cases/scene_builder.hpp"
 #include "physics/momentum.hpp"
 #include "solver/simulation.hpp"
@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 using namespace isph2;
 
@@ -26,11 +27,11 @@ struct Patch {
   Geometry geometry;
 };
 
-/// 20 x 20 fluid particles off the lattice by up to 0.25 dx: every particle, the edges'
-/// included, has a truncated or disordered support.
-Patch disorderedPatch() {
+/// n x n (default 20 x 20) fluid particles off the lattice by up to 0.25 dx: every particle, the
+/// edges' included, has a truncated or disordered support.
+Patch disorderedPatch(int n = 20) {
   Patch p;
-  p.points = test::lattice(20, 20, dx, 0.25);
+  p.points = test::lattice(n, n, dx, 0.25);
   p.volume.assign(p.points.size(), dx * dx);
   p.kind.assign(p.points.size(), Kind::Fluid);
   p.geometry = buildGeometry(p.points, p.volume, makeKernel("wendland_c2", 1.3 * dx));
@@ -59,10 +60,13 @@ TEST_CASE("noise damping leaves uniform flow, rigid rotation and shear alone, ed
           "[physics][noise_damping]") {
   const Patch p = disorderedPatch();
   REQUIRE(p.geometry.L_fallback_count == 0);
-  const double nu = 1.0;
+  const NoiseDampingForm form = GENERATE(NoiseDampingForm::Viscous, NoiseDampingForm::Biharmonic);
+  INFO("form " << name(form));
+  const auto damping = [&](const std::vector<Vec2>& v) {
+    return noiseDampingAcceleration(p.geometry, form, 1.0, 1.3 * dx, v, p.kind);
+  };
   // The scale of the term on noise of the same speed: what "zero" is measured against.
-  const double scale =
-      largest(noiseViscousAcceleration(p.geometry, nu, noise(p.points.size()), p.kind));
+  const double scale = largest(damping(noise(p.points.size())));
   const Vec2 centre(0.2, 0.2);
   const std::vector<Vec2> uniform(p.points.size(), Vec2(0.3, -0.7));
   // Explicit Vec2 returns: an Eigen expression returned from a lambda would dangle.
@@ -72,30 +76,76 @@ TEST_CASE("noise damping leaves uniform flow, rigid rotation and shear alone, ed
   const auto shear =
       test::sample<Vec2>(p.points, [](const Vec2& r) -> Vec2 { return Vec2(4.0 * r.y(), 0.0); });
   for (const std::vector<Vec2>* v : {&uniform, &rotation, &shear}) {
-    const double got = largest(noiseViscousAcceleration(p.geometry, nu, *v, p.kind));
+    const double got = largest(damping(*v));
     INFO("largest acceleration " << got << " against " << scale << " on noise");
     CHECK(got <= 1e-10 * scale);
   }
 }
 
-TEST_CASE("noise damping conserves momentum and removes energy from noise",
-          "[physics][noise_damping]") {
-  const Patch p = disorderedPatch();
-  const std::vector<Vec2> v = noise(p.points.size());
-  const auto a = noiseViscousAcceleration(p.geometry, 1e-3, v, p.kind);
-  Vec2 momentum = Vec2::Zero();
-  double power = 0.0, energy = 0.0, magnitude = 0.0;
+namespace {
+
+/// Energy decay rate -sum V v . a / sum V |v|^2 / 2 of the damping on field v [1/s], over the
+/// particles at least `margin` from the patch's edges.
+double decayRate(const Patch& p, NoiseDampingForm form, const std::vector<Vec2>& v,
+                 double margin = 0.0) {
+  const auto a = noiseDampingAcceleration(p.geometry, form, 1.0, 1.3 * dx, v, p.kind);
+  double power = 0.0, energy = 0.0;
+  const double hi = std::sqrt(static_cast<double>(v.size())) * dx - margin;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    momentum += p.volume[i] * a[i];
-    magnitude += p.volume[i] * a[i].norm();
+    const Vec2& r = p.points[i];
+    if (std::min(r.x(), r.y()) < margin || std::max(r.x(), r.y()) > hi)
+      continue;
     power += p.volume[i] * v[i].dot(a[i]);
     energy += 0.5 * p.volume[i] * v[i].squaredNorm();
   }
+  return -power / energy;
+}
+
+} // namespace
+
+TEST_CASE("noise damping conserves momentum and removes energy from noise",
+          "[physics][noise_damping]") {
+  const Patch p = disorderedPatch();
+  const NoiseDampingForm form = GENERATE(NoiseDampingForm::Viscous, NoiseDampingForm::Biharmonic);
+  INFO("form " << name(form));
+  const std::vector<Vec2> v = noise(p.points.size());
+  const auto a = noiseDampingAcceleration(p.geometry, form, 1.0, 1.3 * dx, v, p.kind);
+  Vec2 momentum = Vec2::Zero();
+  double magnitude = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    momentum += p.volume[i] * a[i];
+    magnitude += p.volume[i] * a[i].norm();
+  }
   CHECK(momentum.norm() <= 1e-12 * magnitude);
-  // Noise of one-particle scale decays at about nu / h^2 per second or faster.
-  const double h = 1.3 * dx;
-  INFO("decay rate " << -power / energy << " 1/s, nu / h^2 = " << 1e-3 / (h * h));
-  CHECK(-power / energy >= 1e-3 / (h * h));
+  // Noise of one-particle scale decays at about lambda per second or faster (for the viscous
+  // form: nu_n / h^2 = lambda).
+  const double rate = decayRate(p, form, v);
+  INFO("decay rate " << rate << " 1/s at lambda 1");
+  CHECK(rate >= 1.0);
+}
+
+// What the biharmonic form is for: at the same decay of noise, a resolved vortex (the
+// Taylor-Green field at 50 particles per wavelength, as cases/taylor_green.toml) loses far
+// less. Measured away from a 40 x 40 patch's edges (Taylor-Green is periodic: it has none;
+// the biharmonic term reaches four supports): the viscous form damps the vortex at
+// 1.4e-4 of its noise rate (Taylor-Green's velocity error doubles at lambda 20), the
+// biharmonic form at -1.8e-6: its power on part of a domain may have either sign (over a whole
+// domain it only removes energy, N~ being symmetric to 0.15 %), so its size is what is bounded.
+TEST_CASE("biharmonic noise damping spares a resolved vortex far more than the viscous form",
+          "[physics][noise_damping]") {
+  const Patch p = disorderedPatch(40);
+  const double k = 2.0 * M_PI, margin = 12.0 * dx;
+  const auto vortex = test::sample<Vec2>(p.points, [k](const Vec2& r) -> Vec2 {
+    return Vec2(-std::cos(k * r.x()) * std::sin(k * r.y()),
+                std::sin(k * r.x()) * std::cos(k * r.y()));
+  });
+  const std::vector<Vec2> white = noise(p.points.size());
+  double selectivity[2];
+  for (const NoiseDampingForm form : {NoiseDampingForm::Viscous, NoiseDampingForm::Biharmonic})
+    selectivity[static_cast<int>(form)] =
+        decayRate(p, form, vortex, margin) / decayRate(p, form, white, margin);
+  INFO("vortex rate / noise rate: viscous " << selectivity[0] << ", biharmonic " << selectivity[1]);
+  CHECK(std::abs(selectivity[1]) <= 0.05 * selectivity[0]); // measured: 1/78
 }
 
 TEST_CASE("noise damping acts between fluid particles only", "[physics][noise_damping]") {
@@ -121,14 +171,16 @@ struct StillWater {
   double initial = 0.0;     ///< the initial total energy [J/m]
 };
 
-/// Disordered still water (2.5 cm, disorder 0.25 dx, shifting, quadratic projection) to 1.2 s.
-StillWater disorderedStillWater(double noise_damping) {
+/// Disordered still water (2.5 cm, disorder 0.25 dx, shifting) to 1.2 s.
+StillWater disorderedStillWater(double noise_damping, NoiseDampingForm form,
+                                ProjectionForm projection) {
   CaseDefinition d = test::hydrostaticTankCase(0.025, 0.5, 0.3);
   d.initial.disorder = 0.25;
   d.physics.kinematic_viscosity = 1e-6;
   d.scheme.shifting.enabled = true;
-  d.scheme.ppe.projection = ProjectionForm::Quadratic;
+  d.scheme.ppe.projection = projection;
   d.scheme.noise_damping = noise_damping;
+  d.scheme.noise_damping_form = form;
   Simulation sim(d, buildParticles(d));
   const Energies e0 = energies(sim.state(), d.physics.gravity);
   StillWater w;
@@ -148,10 +200,16 @@ StillWater disorderedStillWater(double noise_damping) {
 
 // The issue's still-water criteria (kinetic energy never above twice its first peak, total
 // energy never above its initial value, relative 1e-5), on a coarse tank for 1.2 s: without
-// the noise damping this run gains energy from about 0.5 s.
+// the noise damping this run gains energy from about 0.5 s (with the paper's single projection
+// the kinetic energy reaches 550 times its first peak). The viscous form is held with the
+// quadratic projection, the biharmonic one with the paper's.
 TEST_CASE("noise damping keeps disordered still water from gaining energy",
           "[physics][noise_damping]") {
-  const StillWater w = disorderedStillWater(6.0);
+  const auto [lambda, form, projection] =
+      GENERATE(std::make_tuple(6.0, NoiseDampingForm::Viscous, ProjectionForm::Quadratic),
+               std::make_tuple(4.0, NoiseDampingForm::Biharmonic, ProjectionForm::Single));
+  INFO("lambda " << lambda << ", form " << name(form) << ", projection " << name(projection));
+  const StillWater w = disorderedStillWater(lambda, form, projection);
   INFO("kinetic energy: first peak " << w.first_peak << ", largest " << w.largest
                                      << "; total energy rise " << w.energy_rise << " of "
                                      << w.initial << " J/m");

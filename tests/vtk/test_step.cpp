@@ -64,6 +64,11 @@ TEST_CASE("step: every scheme part the case files know is selectable, in the cor
     st->SetProjection(v);
     CHECK(st->GetProjectionAsString() == isph2::name(static_cast<isph2::ProjectionForm>(v)));
   }
+  for (int v = 0; v <= 1; ++v) {
+    st->SetNoiseDampingForm(v);
+    CHECK(st->GetNoiseDampingFormAsString() ==
+          isph2::name(static_cast<isph2::NoiseDampingForm>(v)));
+  }
   st->SetGradientKernel(99); // clamped to the last one, not past the names
   CHECK(std::string(st->GetGradientKernelAsString()) == "compatible");
 }
@@ -325,7 +330,8 @@ TEST_CASE("step: the cache holds at most MaxCachedStates, least recently used ou
   CHECK(st->GetNumberOfCachedStates() == 1);
 }
 
-TEST_CASE("step: Noise Damping reaches the run's case, -1 keeps the case's", "[vtk][step]") {
+TEST_CASE("step: Noise Damping and its form reach the run's case, -1 keeps the case's",
+          "[vtk][step]") {
   vtkNew<vtkISPH2Step> defaults;
   CHECK(defaults->GetNoiseDamping() == -1.0);
   defaults->SetNoiseDamping(-5.0);
@@ -358,4 +364,12 @@ TEST_CASE("step: Noise Damping reaches the run's case, -1 keeps the case's", "[v
   CHECK(catcher->count == 0);
   CHECK(isph2test::fieldValue(out, "step") == 10);
   CHECK(damped < (1.0 - 1e-3) * undamped);
+  // The biharmonic form (Noise Damping Form) reaches the run too: another damping of the same
+  // field, substepped as well (its limit 0.125^2 / (2 lambda) = 7.8e-6 s).
+  st->SetNoiseDampingForm(1);
+  const double biharmonic = kinetic(outputAt(st.Get(), 0.02));
+  INFO("biharmonic, lambda 1000: " << biharmonic);
+  CHECK(catcher->count == 0);
+  CHECK(biharmonic < (1.0 - 1e-3) * undamped);
+  CHECK(std::abs(biharmonic - damped) > 1e-3 * undamped);
 }

@@ -41,13 +41,14 @@ enum Part
   LINEAR_SOLVER,
   SHIFTING,
   PROJECTION,
+  NOISE_DAMPING_FORM,
   PART_COUNT
 };
 
 constexpr std::array<const char*, PART_COUNT> PartKeys = { "scheme.ppe_laplacian",
   "scheme.divergence", "scheme.pressure_gradient", "scheme.gradient_kernel",
   "scheme.viscous_laplacian", "scheme.surface.method", "solver.type",
-  "scheme.shifting.enabled", "scheme.projection" };
+  "scheme.shifting.enabled", "scheme.projection", "scheme.noise_damping_form" };
 
 template <class E>
 std::vector<std::string> Names(int count, std::string (*nameOf)(E))
@@ -68,7 +69,7 @@ const std::vector<std::string>& PartNames(int part)
     Names<isph2::GradientKernel>(4, isph2::name), Names<isph2::ViscousLaplacian>(2, isph2::name),
     Names<isph2::SurfaceMethod>(4, isph2::surfaceMethodName),
     Names<isph2::LinearSolverKind>(7, isph2::name), { "off", "on" },
-    Names<isph2::ProjectionForm>(3, isph2::name)
+    Names<isph2::ProjectionForm>(3, isph2::name), Names<isph2::NoiseDampingForm>(2, isph2::name)
   };
   return names[part];
 }
@@ -200,6 +201,10 @@ const char* vtkISPH2Step::GetProjectionAsString()
 {
   return PartName(PROJECTION, this->Projection);
 }
+const char* vtkISPH2Step::GetNoiseDampingFormAsString()
+{
+  return PartName(NOISE_DAMPING_FORM, this->NoiseDampingForm);
+}
 
 //------------------------------------------------------------------------------
 int vtkISPH2Step::GetNumberOfCachedStates()
@@ -228,7 +233,7 @@ isph2::CaseOverrides Overrides(vtkISPH2Step* self, const std::vector<std::string
   const std::array<int, PART_COUNT> values = { self->GetPpeLaplacian(), self->GetDivergence(),
     self->GetPressureGradient(), self->GetGradientKernel(), self->GetViscousLaplacian(),
     self->GetSurfaceMethod(), self->GetLinearSolver(), self->GetShifting(),
-    self->GetProjection() };
+    self->GetProjection(), self->GetNoiseDampingForm() };
   for (int part = 0; part < PART_COUNT; ++part)
   {
     if (values[part] != vtkISPH2Step::FROM_CASE)
@@ -463,6 +468,7 @@ void vtkISPH2Step::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LinearSolver: " << this->GetLinearSolverAsString() << "\n";
   os << indent << "Shifting: " << this->GetShiftingAsString() << "\n";
   os << indent << "Projection: " << this->GetProjectionAsString() << "\n";
+  os << indent << "NoiseDampingForm: " << this->GetNoiseDampingFormAsString() << "\n";
   os << indent << "NoiseDamping: " << this->NoiseDamping << "\n";
   os << indent << "OutputInterval: " << this->OutputInterval << "\n";
   os << indent << "EndTime: " << this->EndTime << "\n";

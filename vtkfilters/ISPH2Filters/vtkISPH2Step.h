@@ -168,6 +168,14 @@ public:
   ///@}
 
   ///@{
+  /// The noise damping's operator: -1 case, 0 viscous, 1 biharmonic
+  /// (scheme.noise_damping_form). Default -1.
+  vtkSetClampMacro(NoiseDampingForm, int, FROM_CASE, 1);
+  vtkGetMacro(NoiseDampingForm, int);
+  const char* GetNoiseDampingFormAsString();
+  ///@}
+
+  ///@{
   /// Simulated seconds between announced time steps [s]. Default 0: the case's
   /// [output] interval.
   vtkSetClampMacro(OutputInterval, double, 0.0, VTK_DOUBLE_MAX);
@@ -225,6 +233,7 @@ protected:
   int Shifting = FROM_CASE;
   int Projection = FROM_CASE;
   double NoiseDamping = -1.0;
+  int NoiseDampingForm = FROM_CASE;
   double OutputInterval = 0.0;
   double EndTime = 0.0;
   int MaxCachedStates = 16;

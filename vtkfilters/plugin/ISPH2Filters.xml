@@ -231,6 +231,16 @@
         <Documentation>The noise damping [1/s] (scheme.noise_damping): a dissipative stabilisation, a viscosity noise_damping h^2 acting only on the velocity's deviation from its local linear field (0 off; -1 keeps the case's; docs/projection_stability.md).</Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="NoiseDampingForm" label="Noise Damping Form"
+                         command="SetNoiseDampingForm" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum">
+          <Entry value="-1" text="case"/>
+          <Entry value="0" text="viscous"/>
+          <Entry value="1" text="biharmonic"/>
+        </EnumerationDomain>
+        <Documentation>The noise damping's operator (scheme.noise_damping_form); case keeps the case's choice. viscous: the viscosity above; biharmonic: its operator applied twice, -noise_damping N N (N dimensionless), which damps particle-scale noise as strongly but a resolved flow's small deviation from linear by its square (docs/projection_stability.md).</Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="OutputInterval" label="Output Interval" command="SetOutputInterval"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
@@ -280,6 +290,7 @@
         <Property name="Shifting"/>
         <Property name="Projection"/>
         <Property name="NoiseDamping"/>
+        <Property name="NoiseDampingForm"/>
       </PropertyGroup>
       <PropertyGroup label="Time">
         <Property name="OutputInterval"/>
