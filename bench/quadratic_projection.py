@@ -7,6 +7,7 @@ of this script (the machine is shared: compare the ratios).
   /usr/bin/python3 bench/quadratic_projection.py --only taylor_green hydrostatic
   /usr/bin/python3 bench/quadratic_projection.py --noise-damping 6   # a third row per case
   /usr/bin/python3 bench/quadratic_projection.py --quartic   # and scheme.projection = quartic
+  /usr/bin/python3 bench/quadratic_projection.py --biharmonic 4   # single + biharmonic damping
 
 Each case runs with `--set scheme.projection=single` and then `quadratic`, one process at a
 time, `nice`, OMP_NUM_THREADS=1, OMP_WAIT_POLICY=passive. Figures per run:
@@ -75,13 +76,15 @@ def accuracy(name, out):
         max(int(r["detached_surface"]) for r in diag))
 
 
-def run(isph2, name, projection, out_root, noise_damping=0.0):
+def run(isph2, name, projection, out_root, noise_damping=0.0, form="viscous"):
     case, sets = RUNS[name]
     label = projection + ("_noise%g" % noise_damping if noise_damping > 0 else "")
+    label += "_" + form if noise_damping > 0 and form != "viscous" else ""
     out = os.path.join(out_root, name, label)
     args = ["nice", isph2, "run", os.path.join(ROOT, case), "--out", out,
             "--set", "scheme.projection=" + projection,
-            "--set", "scheme.noise_damping=%.17g" % noise_damping]
+            "--set", "scheme.noise_damping=%.17g" % noise_damping,
+            "--set", "scheme.noise_damping_form=" + form]
     for s in sets:
         args += ["--set", s]
     env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="passive")
@@ -102,6 +105,9 @@ def main():
     ap.add_argument("--only", nargs="+", choices=sorted(RUNS), default=list(RUNS))
     ap.add_argument("--noise-damping", type=float, default=0.0, metavar="LAMBDA",
                     help="also run the quadratic projection with scheme.noise_damping = LAMBDA")
+    ap.add_argument("--biharmonic", type=float, default=0.0, metavar="LAMBDA",
+                    help="also run the single projection with the biharmonic noise damping, "
+                    "scheme.noise_damping = LAMBDA, scheme.noise_damping_form = biharmonic")
     ap.add_argument("--quartic", action="store_true",
                     help="also run scheme.projection = quartic (three further solves per step)")
     ap.add_argument("--isph2", default=os.path.join(ROOT, "build", "bin", "isph2"))
@@ -121,6 +127,9 @@ def main():
         if a.noise_damping > 0:
             results.append(("quadratic + noise damping %g" % a.noise_damping,
                             run(a.isph2, name, "quadratic", a.out, a.noise_damping)))
+        if a.biharmonic > 0:
+            results.append(("single + biharmonic noise damping %g" % a.biharmonic,
+                            run(a.isph2, name, "single", a.out, a.biharmonic, "biharmonic")))
         for label, r in results:
             line = "| %s | %s | %.1f | %.2f | %.1f | %.3f | %d | %s |" % (
                 name, label, r["cpu"], r["cpu"] / single["cpu"], r["iterations"],

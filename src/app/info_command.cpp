@@ -3,6 +3,7 @@
 
 #include "cases/scene_builder.hpp"
 #include "kernels/kernels.hpp"
+#include "physics/momentum.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +66,24 @@ void printLimit(const char* name, double limit, double dt, const std::string& fo
                 dt / limit);
 }
 
+/// The noise damping's own explicit limit: not a limit on dt (a step above it substeps), so
+/// it is printed with the substeps it costs rather than as a fraction of dt.
+void printNoiseDamping(const CaseDefinition& d) {
+  const double lambda = d.scheme.noise_damping;
+  if (lambda <= 0.0)
+    return;
+  const bool viscous = d.scheme.noise_damping_form == NoiseDampingForm::Viscous;
+  const double limit = noiseDampingLimit(d.scheme.noise_damping_form, lambda, d.time.viscous);
+  std::printf("  noise     %.3g s  (%s noise damping, lambda %g 1/s: %s; not a limit on dt: a "
+              "longer step takes ceil(dt / it) substeps",
+              limit, name(d.scheme.noise_damping_form).c_str(), lambda,
+              viscous ? "viscous / lambda" : "viscous^2 / (2 lambda)");
+  if (!d.time.adaptive)
+    std::printf(", %d at dt %g s", static_cast<int>(std::max(1.0, std::ceil(d.time.dt / limit))),
+                d.time.dt);
+  std::printf(")\n");
+}
+
 /// An adaptive dt is chosen from the limits below every step, so only its bounds and a
 /// step count at the smallest of the limits (an estimate: the flow's real speed decides).
 void printAdaptiveStep(const TimeSettings& t, double smallest_limit) {
@@ -100,6 +119,7 @@ void printTimeStep(const CaseDefinition& d, const ParticleSet& p) {
   const bool gravity = d.physics.gravity && d.physics.gravity->norm() > 0;
   printLimit("gravity", l.gravity, t.dt, gravity ? "gravity sqrt(h / |g|)" : "no gravity",
              t.adaptive);
+  printNoiseDamping(d);
 }
 
 /// Memory of one step, from the arrays the core keeps: a sketch of the peak, not a bound.

@@ -121,6 +121,11 @@ std::vector<Vec2> noiseViscousAcceleration(const Geometry& g, double nu, std::sp
   return a;
 }
 
+double noiseDampingLimit(NoiseDampingForm form, double lambda, double viscous_factor) {
+  return form == NoiseDampingForm::Viscous ? viscous_factor / lambda
+                                           : viscous_factor * viscous_factor / (2.0 * lambda);
+}
+
 std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm form, double lambda,
                                            double h, std::span<const Vec2> v,
                                            std::span<const Kind> kind) {

@@ -170,23 +170,17 @@ struct Simulation::Impl {
                                     next.kind);
   }
 
-  /// The explicit limit of noiseRate: time.viscous h^2 / nu_n = time.viscous / lambda for the
-  /// viscous form (its eigenvalues bounded by mu_b = 2 / time.viscous per unit lambda), and
-  /// 2 / (lambda mu_b^2) for the biharmonic one, whatever the resolution.
-  double noiseDampingLimit() const {
-    const double lambda = def.scheme.noise_damping, c = def.time.viscous;
-    return def.scheme.noise_damping_form == NoiseDampingForm::Viscous ? c / lambda
-                                                                      : c * c / (2.0 * lambda);
-  }
-
   /// The noise damping's acceleration at v^n, or where dt is above its own explicit limit
-  /// (noiseDampingLimit: 6.25 ms for the viscous form at lambda 20) the mean rate of
+  /// (physics/momentum.hpp noiseDampingLimit: 6.25 ms for the viscous form at lambda 20, 1.95
+  /// ms for the biharmonic one at lambda 4) the mean rate of
   /// n = ceil(dt / limit) substeps of dt / n, each within the limit, on the geometry at r^n:
   /// the damping is a stabiliser, and its limit must not stop a run whose physics allows a
   /// larger step (the rotating square's dt 0.01-0.1 s were rejected before).
   std::vector<Vec2> noiseDampingRate() const {
     const double dt = plan.dt;
-    const int substeps = static_cast<int>(std::max(1.0, std::ceil(dt / noiseDampingLimit())));
+    const double limit = noiseDampingLimit(def.scheme.noise_damping_form,
+                                           def.scheme.noise_damping, def.time.viscous);
+    const int substeps = static_cast<int>(std::max(1.0, std::ceil(dt / limit)));
     std::vector<Vec2> rate = noiseRate(next.velocity);
     if (substeps == 1)
       return rate;
