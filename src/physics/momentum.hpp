@@ -37,16 +37,16 @@ std::vector<Vec2> noiseViscousAcceleration(const Geometry& g, double nu, std::sp
 /// lambda |mu| and lambda mu^2. Particle-scale noise has |mu| of a few, a resolved flow's
 /// residual (its third-order content) about 1e-3, so the biharmonic form removes the second
 /// like its square: Taylor-Green's cost goes from a doubled error to none measurable.
+std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm form, double lambda,
+                                           double h, std::span<const Vec2> v,
+                                           std::span<const Kind> kind);
+
 /// The explicit (forward Euler) limit of noiseDampingAcceleration [s], whatever the
 /// resolution: with N~'s eigenvalues bounded by mu_b = 2 / viscous_factor (time.viscous, 0.125:
 /// mu_b = 16, against the -7.3 to -9.4 measured), viscous_factor / lambda for the viscous form
 /// (the usual time.viscous h^2 / nu_n) and 2 / (lambda mu_b^2) for the biharmonic one. A
 /// step above it substeps (solver/simulation.cpp), so it never limits dt.
 double noiseDampingLimit(NoiseDampingForm form, double lambda, double viscous_factor);
-
-std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm form, double lambda,
-                                           double h, std::span<const Vec2> v,
-                                           std::span<const Kind> kind);
 
 /// grad p at every particle.
 /// Difference (eq. 10): sum_j V_j (p_j - p_i) K_ij with K the standard or corrected kernel

@@ -57,10 +57,10 @@ enum class LinearSolverKind {
 };
 /// Laplacian of velocity in the viscous term.
 enum class ViscousLaplacian { Sph2, Morris };
-/// The noise damping's operator: Viscous applies N (a viscosity on each pair's deviation from
-/// the local linear field), Biharmonic applies -N N / h^2-scaled (docs/projection_stability.md):
-/// N's eigenvalues are real and non-positive, so -N^2 damps too, but a smooth field's small
-/// residual is damped by its square.
+/// The noise damping's operator (physics/momentum.hpp noiseDampingAcceleration): Viscous applies
+/// lambda N~ (a viscosity lambda h^2 on each pair's deviation from the local linear field),
+/// Biharmonic -lambda N~ N~: N~'s eigenvalues are real and non-positive, so its square damps
+/// too, but a resolved flow's small deviation only by its square (docs/projection_stability.md).
 enum class NoiseDampingForm { Viscous, Biharmonic };
 
 /// Parse / print the names used in case files and on the command line. parse* throw
@@ -184,7 +184,8 @@ struct SchemeSettings {
   /// uniform flow, rigid rotation and every linear field alone and damps particle-scale
   /// noise at about noise_damping per second: on disordered particles the projection pumps
   /// energy into such modes near the free surface (docs/projection_stability.md). Explicit,
-  /// substepped where dt is above its own limit 0.125 / noise_damping (solver/simulation.cpp).
+  /// substepped where dt is above its own limit (physics/momentum.hpp noiseDampingLimit:
+  /// 0.125 / noise_damping for the viscous form). noise_damping_form chooses the operator.
   double noise_damping = 0.0;
   NoiseDampingForm noise_damping_form = NoiseDampingForm::Viscous;
   SurfaceSettings surface;
