@@ -79,8 +79,10 @@ void printNoiseDamping(const CaseDefinition& d) {
               limit, name(d.scheme.noise_damping_form).c_str(), lambda,
               viscous ? "viscous / lambda" : "viscous^2 / (2 lambda)");
   if (!d.time.adaptive)
-    std::printf(", %d at dt %g s", static_cast<int>(std::max(1.0, std::ceil(d.time.dt / limit))),
-                d.time.dt);
+    std::printf(
+        ", %d at dt %g s",
+        noiseDampingSubsteps(d.scheme.noise_damping_form, lambda, d.time.viscous, d.time.dt),
+        d.time.dt);
   std::printf(")\n");
 }
 

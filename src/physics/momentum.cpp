@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -30,13 +31,34 @@ Vec2 fluidOnlyMorris(const Geometry& g, std::span<const Vec2> v, std::span<const
   return sum;
 }
 
+/// The inverses L_f^-1, L_f = sum_j V_j r_ij grad w_ij^T over fluid j, of the corrected velocity
+/// gradient below: they depend on the geometry alone, so the biharmonic form's two passes share
+/// them. Where L_f is near singular (a particle with too few fluid neighbours around it) the
+/// inverse is left 0, so its gradient is 0 and the pair differences are damped as they are.
+std::vector<Eigen::Matrix2d> fluidGradientInverses(const Geometry& g, std::span<const Kind> kind) {
+  const std::size_t n = g.particleCount();
+  std::vector<Eigen::Matrix2d> inverse(n, Eigen::Matrix2d::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(n); ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    if (kind[i] != Kind::Fluid)
+      continue;
+    Eigen::Matrix2d L = Eigen::Matrix2d::Zero();
+    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k)
+      if (kind[g.neighbours.indices[k]] == Kind::Fluid)
+        L += g.volume[g.neighbours.indices[k]] * g.r_ij[k] * g.grad_w[k].transpose();
+    if (std::abs(L.determinant()) > 1e-3 * L.squaredNorm())
+      inverse[i] = L.inverse();
+  }
+  return inverse;
+}
+
 /// grad v at fluid particles from their fluid neighbours alone, corrected to be exact for
-/// linear fields: (sum_j V_j (v_j - v_i) grad w_ij^T) L_f^-1, L_f = sum_j V_j r_ij grad w_ij^T
-/// over fluid j. Walls are left out so that a wall's own velocity (0 beside a free-slip
-/// flow) does not read as shear. Where L_f is near singular (a particle with too few fluid
-/// neighbours around it) the gradient is 0: the pair differences are then damped as they are.
+/// linear fields: (sum_j V_j (v_j - v_i) grad w_ij^T) L_f^-1 (fluidGradientInverses). Walls are
+/// left out so that a wall's own velocity (0 beside a free-slip flow) does not read as shear.
 std::vector<Eigen::Matrix2d> fluidVelocityGradients(const Geometry& g, std::span<const Vec2> v,
-                                                    std::span<const Kind> kind) {
+                                                    std::span<const Kind> kind,
+                                                    std::span<const Eigen::Matrix2d> inverse) {
   const std::size_t n = g.particleCount();
   std::vector<Eigen::Matrix2d> grad(n, Eigen::Matrix2d::Zero());
 #pragma omp parallel for schedule(static)
@@ -44,18 +66,43 @@ std::vector<Eigen::Matrix2d> fluidVelocityGradients(const Geometry& g, std::span
     const auto i = static_cast<std::size_t>(s);
     if (kind[i] != Kind::Fluid)
       continue;
-    Eigen::Matrix2d L = Eigen::Matrix2d::Zero(), S = Eigen::Matrix2d::Zero();
+    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+      const std::uint32_t j = g.neighbours.indices[k];
+      if (kind[j] == Kind::Fluid)
+        S += g.volume[j] * (v[j] - v[i]) * g.grad_w[k].transpose();
+    }
+    grad[i] = S * inverse[i];
+  }
+  return grad;
+}
+
+/// noiseViscousAcceleration with the gradient inverses given.
+std::vector<Vec2> noiseViscous(const Geometry& g, double nu, std::span<const Vec2> v,
+                               std::span<const Kind> kind,
+                               std::span<const Eigen::Matrix2d> inverse) {
+  const std::size_t n = g.particleCount();
+  const std::vector<Eigen::Matrix2d> grad = fluidVelocityGradients(g, v, kind, inverse);
+  const double eta2 = 0.01 * g.h * g.h;
+  std::vector<Vec2> a(n, Vec2::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(n); ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    if (kind[i] != Kind::Fluid)
+      continue;
+    Vec2 sum = Vec2::Zero();
     for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
       const std::uint32_t j = g.neighbours.indices[k];
       if (kind[j] != Kind::Fluid)
         continue;
-      L += g.volume[j] * g.r_ij[k] * g.grad_w[k].transpose();
-      S += g.volume[j] * (v[j] - v[i]) * g.grad_w[k].transpose();
+      const Vec2& r = g.r_ij[k];
+      const Vec2 linear = 0.5 * (grad[i] + grad[j]) * r;
+      sum += 2.0 * g.volume[j] * r.dot(g.grad_w[k]) / (r.squaredNorm() + eta2) *
+             (v[j] - v[i] - linear);
     }
-    if (std::abs(L.determinant()) > 1e-3 * L.squaredNorm())
-      grad[i] = S * L.inverse();
+    a[i] = nu * sum;
   }
-  return grad;
+  return a;
 }
 
 } // namespace
@@ -97,28 +144,7 @@ std::vector<Vec2> viscousAcceleration(const Geometry& g, const Sph2Geometry* sph
 
 std::vector<Vec2> noiseViscousAcceleration(const Geometry& g, double nu, std::span<const Vec2> v,
                                            std::span<const Kind> kind) {
-  const std::size_t n = g.particleCount();
-  const std::vector<Eigen::Matrix2d> grad = fluidVelocityGradients(g, v, kind);
-  const double eta2 = 0.01 * g.h * g.h;
-  std::vector<Vec2> a(n, Vec2::Zero());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(n); ++s) {
-    const auto i = static_cast<std::size_t>(s);
-    if (kind[i] != Kind::Fluid)
-      continue;
-    Vec2 sum = Vec2::Zero();
-    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
-      const std::uint32_t j = g.neighbours.indices[k];
-      if (kind[j] != Kind::Fluid)
-        continue;
-      const Vec2& r = g.r_ij[k];
-      const Vec2 linear = 0.5 * (grad[i] + grad[j]) * r;
-      sum += 2.0 * g.volume[j] * r.dot(g.grad_w[k]) / (r.squaredNorm() + eta2) *
-             (v[j] - v[i] - linear);
-    }
-    a[i] = nu * sum;
-  }
-  return a;
+  return noiseViscous(g, nu, v, kind, fluidGradientInverses(g, kind));
 }
 
 double noiseDampingLimit(NoiseDampingForm form, double lambda, double viscous_factor) {
@@ -126,14 +152,20 @@ double noiseDampingLimit(NoiseDampingForm form, double lambda, double viscous_fa
                                            : viscous_factor * viscous_factor / (2.0 * lambda);
 }
 
+int noiseDampingSubsteps(NoiseDampingForm form, double lambda, double viscous_factor, double dt) {
+  const double limit = noiseDampingLimit(form, lambda, viscous_factor);
+  return static_cast<int>(std::max(1.0, std::ceil(dt / limit)));
+}
+
 std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm form, double lambda,
                                            double h, std::span<const Vec2> v,
                                            std::span<const Kind> kind) {
   const double h2 = h * h;
+  const std::vector<Eigen::Matrix2d> inverse = fluidGradientInverses(g, kind);
   if (form == NoiseDampingForm::Viscous)
-    return noiseViscousAcceleration(g, lambda * h2, v, kind);
-  const std::vector<Vec2> once = noiseViscousAcceleration(g, h2, v, kind);
-  return noiseViscousAcceleration(g, -lambda * h2, once, kind);
+    return noiseViscous(g, lambda * h2, v, kind, inverse);
+  const std::vector<Vec2> once = noiseViscous(g, h2, v, kind, inverse);
+  return noiseViscous(g, -lambda * h2, once, kind, inverse);
 }
 
 std::vector<Vec2> pressureGradient(const Geometry& g, const Sph2Geometry* sph2,

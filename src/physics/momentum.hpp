@@ -47,6 +47,8 @@ std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm f
 /// (the usual time.viscous h^2 / nu_n) and 2 / (lambda mu_b^2) for the biharmonic one. A
 /// step above it substeps (solver/simulation.cpp), so it never limits dt.
 double noiseDampingLimit(NoiseDampingForm form, double lambda, double viscous_factor);
+/// The substeps a step of dt takes for it: ceil(dt / noiseDampingLimit), at least 1.
+int noiseDampingSubsteps(NoiseDampingForm form, double lambda, double viscous_factor, double dt);
 
 /// grad p at every particle.
 /// Difference (eq. 10): sum_j V_j (p_j - p_i) K_ij with K the standard or corrected kernel

@@ -178,9 +178,8 @@ struct Simulation::Impl {
   /// larger step (the rotating square's dt 0.01-0.1 s were rejected before).
   std::vector<Vec2> noiseDampingRate() const {
     const double dt = plan.dt;
-    const double limit = noiseDampingLimit(def.scheme.noise_damping_form,
-                                           def.scheme.noise_damping, def.time.viscous);
-    const int substeps = static_cast<int>(std::max(1.0, std::ceil(dt / limit)));
+    const int substeps = noiseDampingSubsteps(def.scheme.noise_damping_form,
+                                              def.scheme.noise_damping, def.time.viscous, dt);
     std::vector<Vec2> rate = noiseRate(next.velocity);
     if (substeps == 1)
       return rate;
