@@ -50,6 +50,8 @@ SpeedEstimate estimateSpeed(const CaseDefinition& d, const ParticleSet& p) {
     consider(std::abs(d.initial.omega) * r_max, "rigid rotation, |omega| r_max");
   if (d.initial.velocity == InitialVelocity::TaylorGreen)
     consider(d.initial.speed, "Taylor-Green amplitude U");
+  if (d.initial.velocity == InitialVelocity::StandingWave)
+    consider(d.initial.speed, "standing-wave amplitude U");
   return est;
 }
 

@@ -187,6 +187,21 @@ void validateTimeStep(const CaseDefinition& d) {
          "exceeds the gravity limit time.gravity sqrt(h / |g|) = " + approx(l.gravity) + " s");
 }
 
+/// The standing wave's field is the tank's: walls at x = 0 and the width, floor at y = 0.
+void validateStandingWave(const CaseDefinition& d) {
+  if (d.initial.velocity != InitialVelocity::StandingWave) {
+    if (d.initial.mode != 0)
+      fail("initial.mode", std::to_string(d.initial.mode),
+           "is used only with initial.velocity = \"standing_wave\"");
+    return;
+  }
+  if (!d.tank)
+    fail("initial.velocity", "\"standing_wave\"", "needs a tank (geometry.tank)");
+  if (d.initial.mode < 1)
+    fail("initial.mode", std::to_string(d.initial.mode),
+         "must be 1 or more (half wavelengths across the tank)");
+}
+
 void validatePhysicsAndInitial(const CaseDefinition& d) {
   positive("physics.density", d.physics.density);
   nonNegative("physics.viscosity", d.physics.kinematic_viscosity);
@@ -207,6 +222,7 @@ void validatePhysicsAndInitial(const CaseDefinition& d) {
          "\"taylor_green\"", "needs a periodic box in x and y (geometry.periodic)");
   if (d.initial.pressure == InitialPressure::Hydrostatic && !d.physics.gravity)
     fail("initial.pressure", "\"hydrostatic\"", "needs physics.gravity");
+  validateStandingWave(d);
 }
 
 void validateDomainAndOutput(const CaseDefinition& d) {
@@ -313,10 +329,11 @@ void setDefaultDomain(CaseDefinition& d) {
 // ---- names ---------------------------------------------------------------------------------
 namespace {
 
-constexpr EnumNames<InitialVelocity, 3> kVelocityNames{{
+constexpr EnumNames<InitialVelocity, 4> kVelocityNames{{
     {InitialVelocity::Rest, "rest"},
     {InitialVelocity::RigidRotation, "rigid_rotation"},
     {InitialVelocity::TaylorGreen, "taylor_green"},
+    {InitialVelocity::StandingWave, "standing_wave"},
 }};
 constexpr EnumNames<InitialPressure, 4> kPressureNames{{
     {InitialPressure::Zero, "zero"},

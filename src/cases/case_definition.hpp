@@ -35,7 +35,8 @@ struct Tank {
   double height = 0.0;
 };
 
-enum class InitialVelocity { Rest, RigidRotation, TaylorGreen };
+/// StandingWave: the linear standing wave of a tank's first mode shapes (initial_fields.hpp).
+enum class InitialVelocity { Rest, RigidRotation, TaylorGreen, StandingWave };
 enum class InitialPressure { Zero, Hydrostatic, RotatingSquareSeries, TaylorGreen };
 /// Which observables the case records (observables.csv).
 enum class ObservableSet { None, Hydrostatic, DamBreak, RotatingSquare, TaylorGreen, SolitaryWave };
@@ -44,7 +45,9 @@ struct InitialConditions {
   InitialVelocity velocity = InitialVelocity::Rest;
   InitialPressure pressure = InitialPressure::Zero;
   double omega = 0.0;  ///< rigid rotation [rad/s], about the centroid of the fluid
-  double speed = 0.0;  ///< Taylor-Green velocity amplitude U [m/s]
+  double speed = 0.0;  ///< Taylor-Green or standing-wave velocity amplitude U [m/s]
+  /// Standing wave: half wavelengths across the tank (k = mode pi / width); 0 when unused.
+  int mode = 0;
   /// Fluid particles start off the lattice by up to +-disorder dx in x and y (uniform,
   /// independent), drawn from a generator seeded with `seed`: the same case gives the same
   /// particles. Walls stay on their lattice. 0: a perfect lattice.

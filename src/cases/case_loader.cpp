@@ -40,7 +40,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"geometry.domain", {"lo", "hi"}},
       {"resolution", {"dx", "h_over_dx", "kernel"}},
       {"physics", {"density", "gravity", "viscosity", "wall"}},
-      {"initial", {"velocity", "omega", "speed", "pressure", "disorder", "seed"}},
+      {"initial", {"velocity", "omega", "speed", "mode", "pressure", "disorder", "seed"}},
       {"time", {"dt", "end", "cfl", "viscous", "gravity", "dt_initial", "dt_max", "dt_growth"}},
       {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha", "composite_penalty", "projection",
                   "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
@@ -423,6 +423,7 @@ void readPhysicsAndInitial(const Reader& r, const table& root, CaseDefinition& d
     r.readEnum(*t, "initial", "velocity", d.initial.velocity, parseInitialVelocity);
     r.read(*t, "initial", "omega", d.initial.omega);
     r.read(*t, "initial", "speed", d.initial.speed);
+    r.read(*t, "initial", "mode", d.initial.mode);
     r.readEnum(*t, "initial", "pressure", d.initial.pressure, parseInitialPressure);
     r.read(*t, "initial", "disorder", d.initial.disorder);
     r.read(*t, "initial", "seed", d.initial.seed);

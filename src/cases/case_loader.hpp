@@ -10,7 +10,8 @@
 //                 domain = {lo = [..], hi = [..]} (default: see defaultDomain below)
 //   [resolution]  dx (required), h_over_dx, kernel
 //   [physics]     density, gravity = [gx, gy], viscosity, wall = no_slip|free_slip
-//   [initial]     velocity = rest|rigid_rotation|taylor_green, omega, speed,
+//   [initial]     velocity = rest|rigid_rotation|taylor_green|standing_wave, omega, speed,
+//                 mode (standing wave: half wavelengths across the tank),
 //                 pressure = zero|hydrostatic|rotating_square_series|taylor_green,
 //                 disorder (fraction of dx, [0, 0.5)), seed (integer >= 0)
 //   [time]        dt, end, cfl, viscous, gravity

@@ -46,6 +46,14 @@ double taylorGreenPressure(const Vec2& r, const Periodicity& box, double speed, 
          (std::cos(2.0 * k * s.x()) + std::cos(2.0 * k * s.y()));
 }
 
+Vec2 standingWaveVelocity(const Vec2& r, double width, double depth, int mode, double speed) {
+  const double k = mode * std::numbers::pi / width;
+  // cosh(k y) / cosh(k depth) and sinh(k y) / cosh(k depth) without overflow for short waves.
+  const double decay = std::exp(k * (r.y() - depth)) / (1.0 + std::exp(-2.0 * k * depth));
+  const double e = std::exp(-2.0 * k * r.y());
+  return speed * decay * Vec2(-std::sin(k * r.x()) * (1.0 + e), std::cos(k * r.x()) * (1.0 - e));
+}
+
 Vec2 fluidCentroid(const ParticleSet& p) {
   Vec2 sum = Vec2::Zero();
   double count = 0;
@@ -75,6 +83,14 @@ double hydrostaticPressure(const CaseDefinition& def, const Vec2& r) {
   return top > r.y() ? def.physics.density * g * (top - r.y()) : 0.0;
 }
 
+/// Still-water depth of a tank case: the top of its highest fluid block above the floor.
+double fluidTop(const CaseDefinition& def) {
+  double top = 0.0;
+  for (const FluidBlock& b : def.fluid)
+    top = std::max(top, b.origin.y() + b.size.y());
+  return top;
+}
+
 /// Side of the rotating square: the larger extent of the first fluid block.
 double squareSide(const CaseDefinition& def) {
   return def.fluid.empty() ? 0.0 : def.fluid.front().size.maxCoeff();
@@ -102,6 +118,9 @@ void setInitialFields(const CaseDefinition& def, ParticleSet& p) {
       break;
     case InitialVelocity::TaylorGreen:
       p.velocity[i] = taylorGreenVelocity(r, def.periodic, ic.speed, nu, 0.0);
+      break;
+    case InitialVelocity::StandingWave:
+      p.velocity[i] = standingWaveVelocity(r, def.tank->width, fluidTop(def), ic.mode, ic.speed);
       break;
     }
     switch (ic.pressure) {

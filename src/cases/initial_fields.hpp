@@ -17,6 +17,14 @@ Vec2 taylorGreenVelocity(const Vec2& r, const Periodicity& box, double speed, do
 double taylorGreenPressure(const Vec2& r, const Periodicity& box, double speed, double nu,
                            double t, double density);
 
+/// The linear standing wave of a tank (walls at x = 0 and `width`, floor at y = 0, still
+/// water `depth` deep), `mode` half wavelengths across (k = mode pi / width), at the phase of
+/// largest velocity, when the surface is flat and the pressure hydrostatic: the gradient of
+/// phi = (U / k) cos(k x) cosh(k y) / cosh(k depth), so divergence-free, irrotational, without
+/// flow through the walls and floor; U is the vertical speed at the surface's antinodes. It
+/// oscillates with omega^2 = g k tanh(k depth) (linear theory).
+Vec2 standingWaveVelocity(const Vec2& r, double width, double depth, int mode, double speed);
+
 /// Fills velocity and pressure of every particle from def.initial.
 void setInitialFields(const CaseDefinition& def, ParticleSet& particles);
 

@@ -1,9 +1,13 @@
 // Every case file shipped in cases/ loads, validates and says what its comments say.
 #include "cases/case_loader.hpp"
+#include "cases/initial_fields.hpp"
+#include "cases/scene_builder.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 using namespace isph2;
 namespace fs = std::filesystem;
@@ -91,6 +95,42 @@ TEST_CASE("Taylor-Green is periodic at Re = 100", "[cases]") {
         Approx(100.0));
   CHECK(d.initial.velocity == InitialVelocity::TaylorGreen);
   CHECK(d.initial.pressure == InitialPressure::TaylorGreen);
+}
+
+TEST_CASE("the standing wave is the linear mode its case file describes", "[cases]") {
+  const CaseDefinition d = loadCase(casePath("standing_wave.toml"));
+  REQUIRE(d.tank);
+  CHECK(d.initial.velocity == InitialVelocity::StandingWave);
+  CHECK(d.initial.mode == 4);
+  CHECK(d.initial.speed == 0.05);
+  CHECK(d.initial.pressure == InitialPressure::Hydrostatic);
+  const double L = d.tank->width, H = 0.3, U = d.initial.speed;
+  const double k = d.initial.mode * std::numbers::pi / L;
+  // The comment's period 0.400 s.
+  CHECK(2 * std::numbers::pi / std::sqrt(9.81 * k * std::tanh(k * H)) ==
+        Approx(0.400).margin(5e-4));
+  auto v = [&](double x, double y) { return standingWaveVelocity(Vec2(x, y), L, H, 4, U); };
+  // No flow through the walls and the floor; U upwards at the first antinode's surface.
+  CHECK(std::abs(v(0.0, 0.2).x()) < 1e-15);
+  CHECK(std::abs(v(L, 0.2).x()) < 1e-15);
+  CHECK(std::abs(v(0.1, 0.0).y()) < 1e-15);
+  CHECK(v(0.0, H).y() == Approx(U * std::tanh(k * H)));
+  CHECK(v(L / 8, H).x() == Approx(-U)); // the first node: horizontal speed U
+  // Divergence- and curl-free (central differences, step 1e-5 m; the field varies on 1/k).
+  const double e = 1e-5;
+  for (const Vec2 r : {Vec2(0.03, 0.29), Vec2(0.17, 0.21), Vec2(0.41, 0.05)}) {
+    const Vec2 dvdx = (v(r.x() + e, r.y()) - v(r.x() - e, r.y())) / (2 * e);
+    const Vec2 dvdy = (v(r.x(), r.y() + e) - v(r.x(), r.y() - e)) / (2 * e);
+    CHECK(std::abs(dvdx.x() + dvdy.y()) < 1e-6 * U * k);
+    CHECK(std::abs(dvdx.y() - dvdy.x()) < 1e-6 * U * k);
+  }
+  // The particles get it: the fastest fluid particle is a surface one at U (to a spacing).
+  const ParticleSet p = buildParticles(d);
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid)
+      fastest = std::max(fastest, p.velocity[i].norm());
+  CHECK(fastest == Approx(U).epsilon(0.15));
 }
 
 TEST_CASE("absent keys keep the structs' defaults", "[cases]") {

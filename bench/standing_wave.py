@@ -1,0 +1,170 @@
+#!/usr/bin/python3
+"""The linear standing wave of cases/standing_wave.toml (mode 4, 3 mm high, on the lattice) run
+with the scheme variants below, one process at a time (`nice`, OMP_NUM_THREADS=1,
+OMP_WAIT_POLICY=passive), and what each keeps of the wave and of the surface's particles.
+
+  /usr/bin/python3 bench/standing_wave.py               # every variant (about 5 min)
+  /usr/bin/python3 bench/standing_wave.py --only paper biharmonic --until 2
+  /usr/bin/python3 bench/standing_wave.py --list
+
+Figures per run (the wave's linear period is 0.400 s; the case writes 8 frames a period, so
+every 8th frame is at the phase of the first):
+  reaches        last time in diagnostics.csv and the exit code (3: a numerical failure)
+  KE peak        the last kinetic-energy peak (largest over a half period) over the first: the
+                 wave's energy kept (inviscid wave: 1; water's viscosity takes 0.25 % per 100 s)
+  period         twice the mean time between kinetic-energy peaks
+  spacing        mean spacing of the surface particles within 2.5 cm of the middle antinode
+                 (x = W/2), at the first frame and at the last frame of the same phase
+                 [mm] (the lattice's 10 mm; linear theory keeps it at the first frame's value)
+  zig-zag        largest difference of neighbouring spacings of the surface row near the right
+                 wall at that frame [mm]: the row pairing up
+  lift           mean rise of the initial top row at that frame [um]: the layer expanding
+  drift          the top row's largest Lagrangian mean speed over the first period (its
+                 displacement over 0.4 s / 0.4 s) [mm/s]: zero for a linear standing wave
+Written to out/standing_wave/summary.md (the run in the docs: bench/results/standing_wave.md).
+"""
+import argparse
+import csv
+import os
+import resource
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CASE = "cases/standing_wave.toml"
+PERIOD = 0.4
+BIHARMONIC = ["scheme.noise_damping=4", "scheme.noise_damping_form=biharmonic"]
+# name: (--scheme preset or None, --set overrides)
+RUNS = {
+    "paper": (None, []),
+    "paper_dt5e-4": (None, ["time.dt=5e-4"]),
+    "paper_half_amplitude": (None, ["initial.speed=0.025"]),
+    "paper_mode2": (None, ["initial.mode=2"]),
+    "corrected_divergence": (None, ["scheme.divergence=corrected"]),
+    "shifting": (None, ["scheme.shifting.enabled=true"]),
+    "shifting_ref0.1": (None, ["scheme.shifting.enabled=true",
+                               "scheme.shifting.reference_speed=0.1"]),
+    "quadratic": (None, ["scheme.projection=quadratic"]),
+    "biharmonic": (None, BIHARMONIC),
+    "biharmonic_shifting": (None, BIHARMONIC + ["scheme.shifting.enabled=true"]),
+    "viscous_damping": (None, ["scheme.noise_damping=20"]),
+    "conventional": ("conventional", []),
+}
+
+
+def diagnostics(out):
+    with open(os.path.join(out, "diagnostics.csv")) as f:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def ke_peaks(diag):
+    """(time, KE) of the largest kinetic energy in each half period."""
+    peaks, k = [], 0
+    while True:
+        window = [r for r in diag if (k - 0.25) * PERIOD / 2 <= r["time"] < (k + 0.25) * PERIOD / 2]
+        if not window:
+            return peaks
+        best = max(window, key=lambda r: r["kinetic_energy"])
+        # a window cut by the run's end is not a peak
+        if best is not window[-1] or k == 0:
+            peaks.append((best["time"], best["kinetic_energy"]))
+        k += 1
+
+
+def surface_figures(out, width):
+    """spacing first/last, zig-zag, lift at the last same-phase frame; drift over period 1."""
+    with h5py.File(os.path.join(out, "particles.h5"), "r") as f:
+        frames = sorted(f.keys(), key=lambda s: f[s].attrs["time"])
+        times = np.array([f[s].attrs["time"] for s in frames])
+
+        def fluid(s):
+            g = f[s]
+            keep = g["kind"][:] == 0
+            return g["x"][:][keep], g["y"][:][keep]
+
+        x0, y0 = fluid(frames[0])
+        top = np.where(y0 > y0.max() - 0.005)[0]  # the top row (the case's dx is 1 cm)
+        top = top[np.argsort(x0[top])]
+        middle = top[np.abs(x0[top] - width / 2) < 0.025]
+        right = top[x0[top] > width - 0.06]
+        first = 0.15  # the first frame at the phase of largest elevation at x = W/2
+        same = [i for i, t in enumerate(times)
+                if t >= first - 1e-9 and abs((t - first) / PERIOD - round((t - first) / PERIOD)) < 1e-6]
+        if not same:
+            return None
+        xa, _ = fluid(frames[same[0]])
+        xb, yb = fluid(frames[same[-1]])
+        spacing = (np.diff(xa[middle]).mean() * 1e3, np.diff(xb[middle]).mean() * 1e3)
+        zigzag = np.abs(np.diff(np.diff(xb[right]))).max() * 1e3
+        lift = (yb[top] - y0[top]).mean() * 1e6
+        drift = float("nan")
+        if len(same) > 1:
+            x1, _ = fluid(frames[same[1]])
+            drift = np.abs(x1[top] - xa[top]).max() / PERIOD * 1e3
+        return spacing, zigzag, lift, drift, times[same[-1]]
+
+
+def run(name, preset, sets, args):
+    out = os.path.join(args.out, name)
+    cmd = ["nice", args.isph2, "run", os.path.join(ROOT, CASE), "--until", str(args.until),
+           "--out", out]
+    if preset:
+        cmd += ["--scheme", preset]
+    for s in sets:
+        cmd += ["--set", s]
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="passive")
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    rc = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE).returncode
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
+    diag = diagnostics(out)
+    peaks = ke_peaks(diag)
+    kept = peaks[-1][1] / peaks[0][1] if len(peaks) > 1 else float("nan")
+    period = 2 * np.mean(np.diff([t for t, _ in peaks])) if len(peaks) > 2 else float("nan")
+    surface = surface_figures(out, 0.5)
+    if surface:
+        (s0, s1), zig, lift, drift, at = surface
+        tail = f"{s0:.2f} -> {s1:.2f} (t {at:.2f}) | {zig:.1f} | {lift:+.0f} | {drift:.2f}"
+    else:
+        tail = "- | - | - | -"
+    return (f"| {name} | {' '.join(sets) or '-'}{' --scheme ' + preset if preset else ''} | "
+            f"{diag[-1]['time']:.3f} (rc {rc}) | {kept:.3f} | {period:.4f} | {tail} | {cpu:.1f} |")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--isph2", default=os.path.join(ROOT, "build", "bin", "isph2"))
+    p.add_argument("--only", nargs="+", choices=list(RUNS), help="run only these variants")
+    p.add_argument("--until", type=float, default=4.0, help="simulated seconds (default 4)")
+    p.add_argument("--out", default=os.path.join(ROOT, "out", "standing_wave"))
+    p.add_argument("--list", action="store_true", help="print the variants and exit")
+    args = p.parse_args()
+    if args.list:
+        for name, (preset, sets) in RUNS.items():
+            print(f"{name}: {' '.join(sets) or '(the case as shipped)'}{' --scheme ' + preset if preset else ''}")
+        return 0
+    if not os.access(args.isph2, os.X_OK):
+        sys.exit(f"standing_wave.py: no isph2 binary at {args.isph2} (build first: sh scripts/build.sh)")
+    os.makedirs(args.out, exist_ok=True)
+    lines = ["| run | settings | reaches t s | KE peak kept | period s | surface spacing at x = W/2 mm | "
+             "zig-zag mm | top-row lift um | drift mm/s | cpu s |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    print("\n".join(lines), flush=True)
+    for name in args.only or RUNS:
+        preset, sets = RUNS[name]
+        line = run(name, preset, sets, args)
+        print(line, flush=True)
+        lines.append(line)
+    summary = os.path.join(args.out, "summary.md")
+    with open(summary, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"written to {summary}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
