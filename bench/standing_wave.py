@@ -7,20 +7,23 @@ OMP_WAIT_POLICY=passive), and what each keeps of the wave and of the surface's p
   /usr/bin/python3 bench/standing_wave.py --only paper biharmonic --until 2
   /usr/bin/python3 bench/standing_wave.py --list
 
-Figures per run (the wave's linear period is 0.400 s; the case writes 8 frames a period, so
-every 8th frame is at the phase of the first):
+Figures per run (the wave's linear period T is 0.400 s for mode 4, 0.566 s for mode 2; each run
+writes 8 frames a period, output.interval = T / 8, so every 8th frame is at the same phase):
   reaches        last time in diagnostics.csv and the exit code (3: a numerical failure)
-  KE peak        the last kinetic-energy peak (largest over a half period) over the first: the
-                 wave's energy kept (inviscid wave: 1; water's viscosity takes 0.25 % per 100 s)
+  KE kept        the kinetic-energy peak (largest over a half period) at t = 3 T (1.2 s for
+                 mode 4) and the last one before the run's end, over the first: the wave's
+                 energy kept (inviscid wave: 1; water's viscosity takes 0.25 % per 100 s; a
+                 run that breaks up shows its growth)
   period         twice the mean time between kinetic-energy peaks
-  spacing        mean spacing of the surface particles within 2.5 cm of the middle antinode
-                 (x = W/2), at the first frame and at the last frame of the same phase
-                 [mm] (the lattice's 10 mm; linear theory keeps it at the first frame's value)
+  (the surface figures need the lattice: on a disordered start they are not rows)
+  spacing        mean spacing of the surface particles within 2.5 cm of x = W/2 (an antinode
+                 of even modes), at t = 3 T / 8 and at the last frame of the same phase [mm]
+                 (the lattice's 10 mm; linear theory keeps it at the first frame's value)
   zig-zag        largest difference of neighbouring spacings of the surface row near the right
                  wall at that frame [mm]: the row pairing up
   lift           mean rise of the initial top row at that frame [um]: the layer expanding
-  drift          the top row's largest Lagrangian mean speed over the first period (its
-                 displacement over 0.4 s / 0.4 s) [mm/s]: zero for a linear standing wave
+  drift          the top row's largest displacement over the first period, over T [mm/s]: a
+                 mean drift, plus the discrete wave's period offset (linear theory: 0)
 Written to out/standing_wave/summary.md (the run in the docs: bench/results/standing_wave.md).
 """
 import argparse
@@ -35,15 +38,22 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASE = "cases/standing_wave.toml"
-PERIOD = 0.4
+WIDTH, DEPTH, MODE, G = 0.5, 0.3, 4, 9.81  # the case file's
+
+
+def linear_period(mode):
+    k = mode * np.pi / WIDTH
+    return 2 * np.pi / np.sqrt(G * k * np.tanh(k * DEPTH))
 BIHARMONIC = ["scheme.noise_damping=4", "scheme.noise_damping_form=biharmonic"]
 # name: (--scheme preset or None, --set overrides)
 RUNS = {
     "paper": (None, []),
     "paper_dt5e-4": (None, ["time.dt=5e-4"]),
+    "paper_dt2e-3": (None, ["time.dt=2e-3"]),
     "paper_half_amplitude": (None, ["initial.speed=0.025"]),
     "paper_mode2": (None, ["initial.mode=2"]),
     "corrected_divergence": (None, ["scheme.divergence=corrected"]),
+    "xsph0.05": (None, ["scheme.xsph=0.05"]),  # the paper's rotating-square value
     "shifting": (None, ["scheme.shifting.enabled=true"]),
     "shifting_ref0.1": (None, ["scheme.shifting.enabled=true",
                                "scheme.shifting.reference_speed=0.1"]),
@@ -51,6 +61,9 @@ RUNS = {
     "biharmonic": (None, BIHARMONIC),
     "biharmonic_shifting": (None, BIHARMONIC + ["scheme.shifting.enabled=true"]),
     "viscous_damping": (None, ["scheme.noise_damping=20"]),
+    "disordered_shifting": (None, ["initial.disorder=0.25", "scheme.shifting.enabled=true"]),
+    "disordered_biharmonic_shifting": (None, ["initial.disorder=0.25"] + BIHARMONIC +
+                                       ["scheme.shifting.enabled=true"]),
     "conventional": ("conventional", []),
 }
 
@@ -60,11 +73,11 @@ def diagnostics(out):
         return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
 
 
-def ke_peaks(diag):
+def ke_peaks(diag, period):
     """(time, KE) of the largest kinetic energy in each half period."""
     peaks, k = [], 0
     while True:
-        window = [r for r in diag if (k - 0.25) * PERIOD / 2 <= r["time"] < (k + 0.25) * PERIOD / 2]
+        window = [r for r in diag if (k - 0.25) * period / 2 <= r["time"] < (k + 0.25) * period / 2]
         if not window:
             return peaks
         best = max(window, key=lambda r: r["kinetic_energy"])
@@ -74,8 +87,10 @@ def ke_peaks(diag):
         k += 1
 
 
-def surface_figures(out, width):
-    """spacing first/last, zig-zag, lift at the last same-phase frame; drift over period 1."""
+def surface_figures(out, width, period):
+    """spacing first/last, zig-zag, lift at the last same-phase frame; drift over period 1.
+    The run writes 8 frames a period (output.interval = period / 8): frames 3, 11, 19, ...
+    are at the phase 3/8 of a period after the start."""
     with h5py.File(os.path.join(out, "particles.h5"), "r") as f:
         frames = sorted(f.keys(), key=lambda s: f[s].attrs["time"])
         times = np.array([f[s].attrs["time"] for s in frames])
@@ -90,9 +105,7 @@ def surface_figures(out, width):
         top = top[np.argsort(x0[top])]
         middle = top[np.abs(x0[top] - width / 2) < 0.025]
         right = top[x0[top] > width - 0.06]
-        first = 0.15  # the first frame at the phase of largest elevation at x = W/2
-        same = [i for i, t in enumerate(times)
-                if t >= first - 1e-9 and abs((t - first) / PERIOD - round((t - first) / PERIOD)) < 1e-6]
+        same = list(range(3, len(frames), 8))
         if not same:
             return None
         xa, _ = fluid(frames[same[0]])
@@ -103,14 +116,16 @@ def surface_figures(out, width):
         drift = float("nan")
         if len(same) > 1:
             x1, _ = fluid(frames[same[1]])
-            drift = np.abs(x1[top] - xa[top]).max() / PERIOD * 1e3
+            drift = np.abs(x1[top] - xa[top]).max() / period * 1e3
         return spacing, zigzag, lift, drift, times[same[-1]]
 
 
 def run(name, preset, sets, args):
     out = os.path.join(args.out, name)
+    modes = [int(s.split("=")[1]) for s in sets if s.startswith("initial.mode=")]
+    period = linear_period(modes[-1] if modes else MODE)
     cmd = ["nice", args.isph2, "run", os.path.join(ROOT, CASE), "--until", str(args.until),
-           "--out", out]
+           "--out", out, "--set", f"output.interval={period / 8!r}"]
     if preset:
         cmd += ["--scheme", preset]
     for s in sets:
@@ -121,17 +136,19 @@ def run(name, preset, sets, args):
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
     diag = diagnostics(out)
-    peaks = ke_peaks(diag)
+    peaks = ke_peaks(diag, period)
     kept = peaks[-1][1] / peaks[0][1] if len(peaks) > 1 else float("nan")
+    at3 = [e for t, e in peaks if abs(t - 3 * period) < period / 4]
+    kept3 = at3[0] / peaks[0][1] if at3 else float("nan")
     period = 2 * np.mean(np.diff([t for t, _ in peaks])) if len(peaks) > 2 else float("nan")
-    surface = surface_figures(out, 0.5)
+    surface = surface_figures(out, WIDTH, period)
     if surface:
         (s0, s1), zig, lift, drift, at = surface
         tail = f"{s0:.2f} -> {s1:.2f} (t {at:.2f}) | {zig:.1f} | {lift:+.0f} | {drift:.2f}"
     else:
         tail = "- | - | - | -"
     return (f"| {name} | {' '.join(sets) or '-'}{' --scheme ' + preset if preset else ''} | "
-            f"{diag[-1]['time']:.3f} (rc {rc}) | {kept:.3f} | {period:.4f} | {tail} | {cpu:.1f} |")
+            f"{diag[-1]['time']:.3f} (rc {rc}) | {kept3:.3f}, {kept:.3f} | {period:.4f} | {tail} | {cpu:.1f} |")
 
 
 def main():
@@ -150,7 +167,7 @@ def main():
     if not os.access(args.isph2, os.X_OK):
         sys.exit(f"standing_wave.py: no isph2 binary at {args.isph2} (build first: sh scripts/build.sh)")
     os.makedirs(args.out, exist_ok=True)
-    lines = ["| run | settings | reaches t s | KE peak kept | period s | surface spacing at x = W/2 mm | "
+    lines = ["| run | settings | reaches t s | KE kept at 3 T, at the end | period s | surface spacing at x = W/2 mm | "
              "zig-zag mm | top-row lift um | drift mm/s | cpu s |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     print("\n".join(lines), flush=True)

@@ -35,7 +35,7 @@ struct Tank {
   double height = 0.0;
 };
 
-/// StandingWave: the linear standing wave of a tank's first mode shapes (initial_fields.hpp).
+/// StandingWave: a tank's linear standing wave (initial_fields.hpp standingWaveVelocity).
 enum class InitialVelocity { Rest, RigidRotation, TaylorGreen, StandingWave };
 enum class InitialPressure { Zero, Hydrostatic, RotatingSquareSeries, TaylorGreen };
 /// Which observables the case records (observables.csv).
