@@ -20,6 +20,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 namespace isph2::app {
 namespace {
@@ -130,8 +131,36 @@ int stopCode(int signal) {
   return signal == SIGTERM ? exitcode::terminated : exitcode::interrupted;
 }
 
-/// Steps until end_time, a numerical failure or a stop signal; returns the exit code.
-int runLoop(Simulation& sim, Outputs& out) {
+/// Steps whose PPE solve was retried with a rebuilt preconditioner (AMG): told at the end
+/// of the run, since diagnostics.csv (ppe_retries) is not where a user looks first.
+class RetryNotes {
+public:
+  void note(const StepDiagnostics& d) {
+    if (d.ppe_retries == 0)
+      return;
+    if (steps_.size() < 5)
+      steps_.push_back(d.step);
+    count_ += d.ppe_retries;
+  }
+  void print() const {
+    if (count_ == 0)
+      return;
+    std::cerr << "isph2: " << count_ << " PPE solve(s) (step";
+    for (std::size_t k = 0; k < steps_.size(); ++k)
+      std::cerr << (k ? ", " : " ") << steps_[k];
+    std::cerr << (count_ > steps_.size() ? ", ..." : "")
+              << ") did not converge with the AMG hierarchy kept from an earlier step and "
+                 "were solved again with one rebuilt for their matrix (diagnostics.csv: "
+                 "ppe_retries)\n";
+  }
+
+private:
+  std::vector<std::int64_t> steps_;
+  std::size_t count_ = 0;
+};
+
+/// The loop of runLoop.
+int stepUntilDone(Simulation& sim, Outputs& out, RetryNotes& retries) {
   const CaseDefinition& def = sim.definition();
   const double end = def.time.end_time, start = sim.state().time;
   Schedule particle_schedule(def.output.interval, def, start);
@@ -157,6 +186,7 @@ int runLoop(Simulation& sim, Outputs& out) {
       reportFailure(f, sim, out);
       return exitcode::numerical_failure;
     }
+    retries.note(sim.diagnostics());
     const ParticleSet& state = sim.state();
     if (diagnostics_schedule.due(state.time)) {
       out.diagnostics.writeRow(diagnosticsRow(sim.diagnostics()));
@@ -170,6 +200,14 @@ int runLoop(Simulation& sim, Outputs& out) {
   }
   progress.finish(sim.state().time, sim.state().step);
   return exitcode::success;
+}
+
+/// Steps until end_time, a numerical failure or a stop signal; returns the exit code.
+int runLoop(Simulation& sim, Outputs& out) {
+  RetryNotes retries;
+  const int code = stepUntilDone(sim, out, retries);
+  retries.print();
+  return code;
 }
 
 } // namespace

@@ -5,8 +5,10 @@
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -99,23 +101,15 @@ public:
     destroyAmg();
   }
 
-  void compute(const SparseMatrix& A) override {
+  void compute(const SparseMatrix& A) override { computeForRows(A, {}); }
+
+  void computeForRows(const SparseMatrix& A, std::span<const std::uint32_t> particle_of) override {
     A_ = &A;
     const int n = static_cast<int>(A.rows());
     failure_.clear();
-    // A new matrix each step (particles move); the AMG hierarchy is rebuilt every
-    // amg_setup_interval matrices, and always when the number of unknowns changes.
-    const bool setup = !amg_ || n != n_ || since_setup_ + 1 >= settings_.amg_setup_interval;
-    if (setup) {
-      destroyAmg();
-      kept_.reset();
-      current_.reset();
-    } else if (current_holds_hierarchy_) {
-      std::swap(kept_.ij, current_.ij); // the hierarchy's matrix must outlive it
-    } else {
-      current_.reset();
-    }
-    current_holds_hierarchy_ = setup;
+    rows_now_.assign(particle_of.begin(), particle_of.end());
+    const bool setup = needsSetup(n);
+    releaseMatrices(setup);
     n_ = n;
     destroyKrylov();
     if (n == 0)
@@ -126,14 +120,74 @@ public:
       return;
     }
     assemble(A);
-    createKrylov();
-    if (setup) {
-      createAmg();
-      since_setup_ = 0;
-    } else {
+    if (setup)
+      noteSetup();
+    else
       ++since_setup_;
+    setUpKrylov(setup);
+  }
+
+  SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (!failure_.empty()) {
+      SolveReport r;
+      r.message = failure_;
+      return r;
     }
-    const HYPRE_PtrToParSolverFcn amg_setup = setup ? HYPRE_BoomerAMGSetup : keepHierarchy;
+    if (!settings_.warm_start || x.size() != b.size())
+      x = Eigen::VectorXd::Zero(b.size());
+    if (b.size() == 0)
+      return measuredReport(*A_, b, x, 0, settings_.tolerance);
+    if (since_setup_ == 0)
+      return solveWithFreshHierarchy(b, x);
+    return solveWithKeptHierarchy(b, x);
+  }
+
+  std::string name() const override { return gmres_ ? "gmres_amg" : "bicgstab_amg"; }
+  void setTolerance(double relative) override {
+    settings_.tolerance = relative;
+    if (krylov_)
+      gmres_ ? HYPRE_GMRESSetTol(krylov_, relative) : HYPRE_BiCGSTABSetTol(krylov_, relative);
+  }
+
+private:
+  /// A new matrix each step (particles move); the AMG hierarchy is rebuilt every
+  /// amg_setup_interval matrices, and whenever the rows are not the particles it was built
+  /// for (a hierarchy of other rows is no preconditioner: on PySPH's dam break BiCGSTAB then
+  /// stagnated at a residual of 3.5e-2 after 2,000 iterations, docs/amg_solver.md).
+  bool needsSetup(int n) const {
+    return !amg_ || n != n_ || since_setup_ + 1 >= settings_.amg_setup_interval ||
+           rows_now_ != setup_rows_;
+  }
+
+  /// The hierarchy's own matrix must outlive it: kept while the hierarchy is.
+  void releaseMatrices(bool setup) {
+    if (setup) {
+      destroyAmg();
+      kept_.reset();
+      current_.reset();
+    } else if (current_holds_hierarchy_) {
+      std::swap(kept_.ij, current_.ij);
+    } else {
+      current_.reset();
+    }
+    current_holds_hierarchy_ = setup;
+  }
+
+  void noteSetup() {
+    since_setup_ = 0;
+    setup_rows_ = rows_now_;
+    fresh_iterations_.reset();
+  }
+
+  /// The Krylov solver of the current matrix, preconditioned by a new hierarchy of it or by
+  /// the kept one.
+  void setUpKrylov(bool new_hierarchy) {
+    if (new_hierarchy) {
+      destroyAmg();
+      createAmg();
+    }
+    createKrylov();
+    const HYPRE_PtrToParSolverFcn amg_setup = new_hierarchy ? HYPRE_BoomerAMGSetup : keepHierarchy;
     // The Krylov set-up (which calls the AMG set-up) needs vectors of the right size.
     IjVector b, x;
     makeVector(b, nullptr);
@@ -157,16 +211,56 @@ public:
     }
   }
 
-  SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+  SolveReport solveWithFreshHierarchy(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    const int iterations = krylovSolve(b, x, settings_.max_iterations);
+    if (!fresh_iterations_) // the first solve of the set-up matrix, not a looser further one
+      fresh_iterations_ = iterations;
+    return measuredReport(*A_, b, x, iterations, settings_.tolerance);
+  }
+
+  /// A kept hierarchy is a good preconditioner as long as the matrix has not changed much
+  /// (on the dam break as few iterations as a fresh one), but nothing guarantees it: given
+  /// twice the iterations of the set-up matrix's solve and 20 more, a solve that has not
+  /// converged is started again with a hierarchy built for this matrix, before a failure is
+  /// reported.
+  SolveReport solveWithKeptHierarchy(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    const Eigen::VectorXd guess = x;
+    const int budget = std::min(settings_.max_iterations, 2 * fresh_iterations_.value_or(10) + 20);
+    const int kept_iterations = krylovSolve(b, x, budget);
+    SolveReport kept = measuredReport(*A_, b, x, kept_iterations, settings_.tolerance);
+    if (kept.converged)
+      return kept;
+    rebuildHierarchy();
     if (!failure_.empty()) {
-      SolveReport r;
-      r.message = failure_;
-      return r;
+      kept.message += "; " + failure_;
+      return kept;
     }
-    if (!settings_.warm_start || x.size() != b.size())
-      x = Eigen::VectorXd::Zero(b.size());
-    if (b.size() == 0)
-      return measuredReport(*A_, b, x, 0, settings_.tolerance);
+    // From whichever is nearer: a stagnated attempt may be, a diverged one is not.
+    if (!(kept.residual < measuredReport(*A_, b, guess, 0, settings_.tolerance).residual))
+      x = guess;
+    const int fresh = krylovSolve(b, x, settings_.max_iterations);
+    fresh_iterations_ = fresh;
+    SolveReport r = measuredReport(*A_, b, x, kept_iterations + fresh, settings_.tolerance);
+    r.retries = 1;
+    if (!r.converged)
+      r.message += ", the last " + std::to_string(fresh) +
+                   " with the AMG hierarchy rebuilt for this matrix after the kept one's " +
+                   std::to_string(kept_iterations) + " did not converge";
+    return r;
+  }
+
+  /// BoomerAMG set up on the current matrix, which from now on holds the hierarchy.
+  void rebuildHierarchy() {
+    destroyKrylov();
+    destroyAmg();
+    kept_.reset();
+    current_holds_hierarchy_ = true;
+    noteSetup();
+    setUpKrylov(true);
+  }
+
+  /// hypre's Krylov solve from x, at most max_iterations; returns the iterations.
+  int krylovSolve(const Eigen::VectorXd& b, Eigen::VectorXd& x, int max_iterations) {
     IjVector hb, hx;
     makeVector(hb, b.data());
     makeVector(hx, x.data());
@@ -175,27 +269,21 @@ public:
     HYPRE_IJVectorGetObject(hx.ij, reinterpret_cast<void**>(&px));
     HYPRE_Int iterations = 0;
     if (gmres_) {
+      HYPRE_GMRESSetMaxIter(krylov_, max_iterations);
       HYPRE_ParCSRGMRESSolve(krylov_, parcsr_, pb, px);
       HYPRE_GMRESGetNumIterations(krylov_, &iterations);
     } else {
+      HYPRE_BiCGSTABSetMaxIter(krylov_, max_iterations);
       HYPRE_ParCSRBiCGSTABSolve(krylov_, parcsr_, pb, px);
       HYPRE_BiCGSTABGetNumIterations(krylov_, &iterations);
     }
     // Not converging within max_iterations sets hypre's error flag; the residual measured
-    // below reports it.
+    // by the caller reports it.
     HYPRE_ClearAllErrors();
     HYPRE_IJVectorGetValues(hx.ij, static_cast<HYPRE_Int>(x.size()), rows_.data(), x.data());
-    return measuredReport(*A_, b, x, static_cast<int>(iterations), settings_.tolerance);
+    return static_cast<int>(iterations);
   }
 
-  std::string name() const override { return gmres_ ? "gmres_amg" : "bicgstab_amg"; }
-  void setTolerance(double relative) override {
-    settings_.tolerance = relative;
-    if (krylov_)
-      gmres_ ? HYPRE_GMRESSetTol(krylov_, relative) : HYPRE_BiCGSTABSetTol(krylov_, relative);
-  }
-
-private:
   /// The matrix in hypre's IJ form; with one process every entry is in the "diagonal" block.
   void assemble(const SparseMatrix& A) {
     const int n = static_cast<int>(A.rows());
@@ -271,6 +359,9 @@ private:
   const SparseMatrix* A_ = nullptr;
   int n_ = 0;
   int since_setup_ = 0;
+  std::optional<int> fresh_iterations_;   ///< of the first solve after the last set-up
+  std::vector<std::uint32_t> rows_now_;   ///< particle of each row of the current matrix
+  std::vector<std::uint32_t> setup_rows_; ///< of the matrix the hierarchy was built from
   bool current_holds_hierarchy_ = false;
   std::string failure_;
   IjMatrix current_; ///< the matrix being solved

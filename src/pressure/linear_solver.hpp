@@ -7,7 +7,9 @@
 
 #include <Eigen/SparseCore>
 
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 
 namespace isph2 {
@@ -20,6 +22,10 @@ struct SolveReport {
   double residual = 0.0; ///< |b - A x| / |b|, recomputed after the solve (0 when b = 0)
   bool converged = false;
   std::string message; ///< why it did not converge (empty when it did)
+  /// Solves started again with a preconditioner built for this matrix, after the one kept
+  /// from an earlier matrix did not converge within its budget (AMG only; 0 otherwise).
+  /// iterations counts both attempts.
+  int retries = 0;
 };
 
 class LinearSolver {
@@ -27,6 +33,14 @@ public:
   virtual ~LinearSolver() = default;
   /// Factorises or builds the preconditioner. Failure is reported by the next solve().
   virtual void compute(const SparseMatrix& A) = 0;
+  /// compute(A) for a matrix whose row r is particle particle_of[r]. A back-end that keeps
+  /// its preconditioner across matrices (AMG) needs it: its hierarchy is only valid for
+  /// the same particles in the same rows, and a count alone misses one particle leaving
+  /// the unknowns while another joins (every row between them is then another particle's).
+  virtual void computeForRows(const SparseMatrix& A, std::span<const std::uint32_t> particle_of) {
+    (void)particle_of;
+    compute(A);
+  }
   virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
   virtual std::string name() const = 0;
   /// The relative residual the next solves stop at (iterative solvers; a direct one is

@@ -260,14 +260,17 @@ struct Simulation::Impl {
                        ppeInputs(), next.density, pressureSource(), composite);
   }
 
-  /// A x = b from the guess in x, reported in the diagnostics; a failure to converge is a
-  /// numerical failure unless the settings say otherwise.
-  void solveSystem(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
-    solver->compute(A);
+  /// A x = b from the guess in x (row r: particle particle_of[r]), reported in the
+  /// diagnostics; a failure to converge is a numerical failure unless the settings say
+  /// otherwise.
+  void solveSystem(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                   std::span<const std::uint32_t> particle_of) {
+    solver->computeForRows(A, particle_of);
     const SolveReport report = solver->solve(b, x);
     diag.ppe_iterations = report.iterations;
     diag.ppe_residual = report.residual;
     diag.ppe_converged = report.converged;
+    diag.ppe_retries = report.retries;
     failUnlessConverged(report, "");
   }
 
@@ -280,10 +283,13 @@ struct Simulation::Impl {
   /// The composite PPE: solve for the fluid unknowns, then every pressure from them.
   void solveCompositePressure() {
     Eigen::VectorXd x(composite.A.rows());
+    std::vector<std::uint32_t> particle_of(static_cast<std::size_t>(x.size()));
     for (std::size_t i = 0; i < next.size(); ++i)
-      if (composite.unknown_of[i] >= 0)
-        x[composite.unknown_of[i]] = next.pressure[i];
-    solveSystem(composite.A, composite.b, x);
+      if (const std::int64_t u = composite.unknown_of[i]; u >= 0) {
+        x[u] = next.pressure[i];
+        particle_of[static_cast<std::size_t>(u)] = static_cast<std::uint32_t>(i);
+      }
+    solveSystem(composite.A, composite.b, x, particle_of);
     compositePressure(composite, x, next.pressure);
   }
 
@@ -295,7 +301,7 @@ struct Simulation::Impl {
       return;
     }
     Eigen::VectorXd x = gatherPressure(ppe, next.pressure);
-    solveSystem(ppe.A, ppe.b, x);
+    solveSystem(ppe.A, ppe.b, x, ppe.particle_of);
     scatterPressure(ppe, ppeInputs(), x, next.pressure);
     // The quadratic and quartic projections clamp the pressure they combine from several
     // solves instead (correctVelocity): the further solves must see the first one's linear

@@ -69,6 +69,9 @@ struct StepDiagnostics {
   int ppe_iterations = 0;
   double ppe_residual = 0;
   bool ppe_converged = true;
+  /// The PPE solve started again with a preconditioner built for this step's matrix after
+  /// the one kept from an earlier step did not converge (AMG solvers; 0 or 1).
+  int ppe_retries = 0;
   std::size_t L_fallbacks = 0, M_fallbacks = 0;
   std::size_t weak_ppe_rows = 0; ///< SPH(2) PPE rows replaced by Morris (weak diagonal)
   PhaseTimes seconds;

@@ -11,7 +11,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,21 +23,48 @@ using namespace isph2;
 
 namespace {
 
-/// The SPH(2) PPE of an n x n square of disordered particles, -lap p = 1 inside and p = 0 on
-/// the outer two rings (the free surface, as PpeSystem drops it): non-symmetric, since the
-/// SPH(2) coefficients c_ij and c_ji of a disordered pair differ.
-SparseMatrix sph2Ppe(int n, std::uint32_t seed) {
+/// A PPE and which particle each of its rows is.
+struct Ppe {
+  SparseMatrix A;
+  std::vector<std::uint32_t> particle_of;
+};
+
+/// The unknowns of sph2Ppe: all but the outer two rings.
+bool interior(int n, int ix, int iy) {
+  return ix >= 2 && iy >= 2 && ix < n - 2 && iy < n - 2;
+}
+
+/// The SPH(2) PPE of an n x n square of disordered particles, -lap p = 1 on the unknowns and
+/// p = 0 on the others (the free surface, as PpeSystem drops it): non-symmetric, since the
+/// SPH(2) coefficients c_ij and c_ji of a disordered pair differ. Particle k sits at lattice
+/// site site[k] = ix * n + iy (site[k] = k unless shuffled: as in a flow that has mixed its
+/// particles, neighbours in space are then far apart in index) and is an unknown when
+/// unknown(k, ix, iy); its rows in particle order, as PpeSystem numbers them.
+template <class Unknown>
+Ppe sph2PpeOf(int n, std::uint32_t seed, Unknown unknown, bool shuffled = false) {
   const double dx = 1.0 / n;
-  const auto points = test::lattice(n, n, dx, 0.2, seed);
+  const auto sites = test::lattice(n, n, dx, 0.2, seed);
+  std::vector<std::size_t> site(sites.size());
+  std::iota(site.begin(), site.end(), std::size_t{0});
+  if (shuffled) {
+    std::mt19937 random(seed);
+    std::shuffle(site.begin(), site.end(), random);
+  }
+  std::vector<Vec2> points(sites.size());
+  for (std::size_t k = 0; k < points.size(); ++k)
+    points[k] = sites[site[k]];
   const std::vector<double> volume(points.size(), dx * dx);
   const Geometry g = buildGeometry(points, volume, makeKernel("wendland_c2", 1.3 * dx));
   const PpeStencil stencil = ppeStencilSph2(g, buildSph2Geometry(g));
   std::vector<int> row(points.size(), -1);
-  int rows = 0;
-  for (int ix = 0; ix < n; ++ix)
-    for (int iy = 0; iy < n; ++iy)
-      if (ix >= 2 && iy >= 2 && ix < n - 2 && iy < n - 2)
-        row[static_cast<std::size_t>(ix * n + iy)] = rows++;
+  Ppe ppe;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const int ix = static_cast<int>(site[k]) / n, iy = static_cast<int>(site[k]) % n;
+    if (unknown(k, ix, iy)) {
+      row[k] = static_cast<int>(ppe.particle_of.size());
+      ppe.particle_of.push_back(static_cast<std::uint32_t>(k));
+    }
+  }
   std::vector<Eigen::Triplet<double, int>> t;
   const auto& nl = g.neighbours;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -48,10 +78,15 @@ SparseMatrix sph2Ppe(int n, std::uint32_t seed) {
     }
     t.emplace_back(row[i], row[i], diagonal);
   }
-  SparseMatrix A(rows, rows);
-  A.setFromTriplets(t.begin(), t.end());
-  A.makeCompressed();
-  return A;
+  const int rows = static_cast<int>(ppe.particle_of.size());
+  ppe.A.resize(rows, rows);
+  ppe.A.setFromTriplets(t.begin(), t.end());
+  ppe.A.makeCompressed();
+  return ppe;
+}
+
+SparseMatrix sph2Ppe(int n, std::uint32_t seed) {
+  return sph2PpeOf(n, seed, [n](std::size_t, int ix, int iy) { return interior(n, ix, iy); }).A;
 }
 
 double asymmetry(const SparseMatrix& A) {
@@ -130,6 +165,113 @@ TEST_CASE("an AMG hierarchy kept across matrices still solves each to tolerance"
     CHECK(r.converged);
     CHECK((b - A * x).norm() <= 1e-9 * b.norm());
   }
+}
+
+namespace {
+
+/// Shuffled particles (see sph2PpeOf), all but the outer two rings unknown.
+Ppe mixedPpe(int n, std::uint32_t seed) {
+  return sph2PpeOf(
+      n, seed, [n](std::size_t, int ix, int iy) { return interior(n, ix, iy); }, true);
+}
+
+/// The failure of PySPH's dam break (docs/amg_solver.md) in small: mixedPpe's particles with
+/// as many unknowns, but the first unknown particle has become a surface one and the last
+/// particle of the outer rings an unknown, so every row between them is the next particle's.
+Ppe shiftedRows(int n, std::uint32_t seed) {
+  const Ppe before = mixedPpe(n, seed);
+  const std::size_t leaves = before.particle_of.front();
+  std::size_t joins = 0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n * n); ++k)
+    if (!std::binary_search(before.particle_of.begin(), before.particle_of.end(), k))
+      joins = k;
+  return sph2PpeOf(
+      n, seed,
+      [&](std::size_t k, int ix, int iy) {
+        return k == joins || (k != leaves && interior(n, ix, iy));
+      },
+      true);
+}
+
+} // namespace
+
+TEST_CASE("a kept AMG hierarchy that does not converge on a later matrix is rebuilt for it",
+          "[solver][amg]") {
+  // Told only the matrices (compute(A)), the solver cannot see that the rows are other
+  // particles and keeps the hierarchy. 3,136 unknowns: the first matrix takes 5 BiCGSTAB (8
+  // GMRES) iterations; the second with the kept hierarchy needed 102 (145), twice the budget
+  // of 50, before the retry (with it 30 + 5).
+  const int n = 60;
+  const Ppe before = mixedPpe(n, 5);
+  const Ppe after = shiftedRows(n, 5);
+  REQUIRE(before.A.rows() == after.A.rows());
+  for (auto kind : {LinearSolverKind::BicgstabAmg, LinearSolverKind::GmresAmg}) {
+    LinearSolverSettings s;
+    s.kind = kind;
+    s.max_iterations = 50;
+    auto solver = makeLinearSolver(s);
+    const Eigen::VectorXd b = Eigen::VectorXd::Ones(before.A.rows());
+    Eigen::VectorXd x;
+    solver->compute(before.A);
+    const SolveReport first = solver->solve(b, x);
+    REQUIRE(first.converged);
+    solver->compute(after.A);
+    x.setZero();
+    const SolveReport r = solver->solve(b, x);
+    INFO(name(kind) << ": " << r.iterations << " iterations (set-up matrix: " << first.iterations
+                    << "), residual " << r.residual << ", " << r.retries << " retries");
+    CHECK(r.converged);
+    CHECK((b - after.A * x).norm() <= 1e-8 * b.norm());
+  }
+}
+
+TEST_CASE("a retried AMG solve is reported, one that converges with the kept hierarchy is not",
+          "[solver][amg]") {
+  const int n = 40;
+  const Ppe before = mixedPpe(n, 5);
+  LinearSolverSettings s;
+  s.kind = LinearSolverKind::BicgstabAmg;
+  auto solver = makeLinearSolver(s);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(before.A.rows());
+  Eigen::VectorXd x;
+  solver->compute(before.A);
+  CHECK(solver->solve(b, x).retries == 0);
+  solver->compute(before.A); // the same matrix: the kept hierarchy is its own
+  x.setZero();
+  const SolveReport same = solver->solve(b, x);
+  CHECK(same.converged);
+  CHECK(same.retries == 0);
+  const Ppe after = shiftedRows(n, 5); // compute() keeps a reference to its matrix
+  solver->compute(after.A);
+  x.setZero();
+  const SolveReport shifted = solver->solve(b, x);
+  INFO(shifted.iterations << " iterations");
+  CHECK(shifted.converged);
+  CHECK(shifted.retries == 1);
+}
+
+TEST_CASE("an AMG hierarchy is rebuilt when its rows are other particles of the same count",
+          "[solver][amg]") {
+  // Told which particle each row is, the solver rebuilds before solving: no retry, and as
+  // few iterations as the first matrix needed.
+  const int n = 40;
+  const Ppe before = mixedPpe(n, 5);
+  const Ppe after = shiftedRows(n, 5);
+  LinearSolverSettings s;
+  s.kind = LinearSolverKind::BicgstabAmg;
+  auto solver = makeLinearSolver(s);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(before.A.rows());
+  Eigen::VectorXd x;
+  solver->computeForRows(before.A, before.particle_of);
+  const SolveReport first = solver->solve(b, x);
+  REQUIRE(first.converged);
+  solver->computeForRows(after.A, after.particle_of);
+  x.setZero();
+  const SolveReport r = solver->solve(b, x);
+  INFO(r.iterations << " iterations, set-up matrix " << first.iterations);
+  CHECK(r.converged);
+  CHECK(r.retries == 0);
+  CHECK(r.iterations <= first.iterations + 2);
 }
 
 TEST_CASE("an AMG solver held to an impossible budget reports the failure", "[solver][amg]") {
