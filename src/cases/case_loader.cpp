@@ -52,8 +52,8 @@ const std::map<std::string, std::vector<std::string>>& schema() {
        {"method", "lambda_surface", "lambda_interior", "det_surface", "scan_radius_factor"}},
       {"scheme.shifting", {"enabled", "coefficient", "max_fraction", "reference_speed"}},
       {"solver", {"type", "tolerance", "max_iterations", "ilut_drop_tolerance",
-                  "ilut_fill_factor", "amg_setup_interval", "amg_strong_threshold", "warm_start",
-                  "fail_on_no_convergence"}},
+                  "ilut_fill_factor", "amg_setup_interval", "amg_strong_threshold",
+                  "amg_aggressive_levels", "warm_start", "fail_on_no_convergence"}},
       {"output", {"interval", "diagnostics_interval", "checkpoint_interval"}},
       {"wave_maker", {"motion", "wave_height", "depth", "k_lambda", "table", "start"}},
       {"gauges", {"elevation", "velocity"}},
@@ -403,6 +403,7 @@ void readSolver(const Reader& r, const table& root, LinearSolverSettings& s) {
   r.read(*t, "solver", "ilut_fill_factor", s.ilut_fill_factor);
   r.read(*t, "solver", "amg_setup_interval", s.amg_setup_interval);
   r.read(*t, "solver", "amg_strong_threshold", s.amg_strong_threshold);
+  r.read(*t, "solver", "amg_aggressive_levels", s.amg_aggressive_levels);
   r.read(*t, "solver", "warm_start", s.warm_start);
   r.read(*t, "solver", "fail_on_no_convergence", s.fail_on_no_convergence);
 }

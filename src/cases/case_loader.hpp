@@ -24,8 +24,8 @@
 //   [scheme.shifting] enabled, coefficient, max_fraction
 //   [solver]      type = bicgstab_ilu0|bicgstab_ilut|bicgstab_diagonal|umfpack|cholmod|
 //                 gmres_amg|bicgstab_amg, tolerance, max_iterations, ilut_drop_tolerance,
-//                 ilut_fill_factor, amg_setup_interval, amg_strong_threshold, warm_start,
-//                 fail_on_no_convergence
+//                 ilut_fill_factor, amg_setup_interval, amg_strong_threshold,
+//                 amg_aggressive_levels, warm_start, fail_on_no_convergence
 //   [wave_maker]  motion = goring|table, wave_height, depth, k_lambda, table, start
 //   [gauges]      elevation = [x, ...], velocity = [[x, y], ...]  (see wavemaker_loader.hpp)
 //   [output]      interval, diagnostics_interval, checkpoint_interval

@@ -320,6 +320,7 @@ private:
     HYPRE_BoomerAMGSetMaxIter(amg_, 1); // one V-cycle per preconditioner application
     HYPRE_BoomerAMGSetTol(amg_, 0.0);
     HYPRE_BoomerAMGSetStrongThreshold(amg_, settings_.amg_strong_threshold);
+    HYPRE_BoomerAMGSetAggNumLevels(amg_, settings_.amg_aggressive_levels);
     // hypre 2.26's defaults otherwise: HMIS coarsening, extended+i interpolation (at most 4
     // entries per row of P), l1-Gauss-Seidel smoothing: all usable for non-symmetric rows.
   }

@@ -126,6 +126,8 @@ void LinearSolverSettings::validate() const {
     fail("solver.amg_setup_interval", amg_setup_interval, "must be at least 1");
   if (!(amg_strong_threshold > 0.0 && amg_strong_threshold < 1.0))
     fail("solver.amg_strong_threshold", amg_strong_threshold, "must be in (0, 1)");
+  if (amg_aggressive_levels < 0)
+    fail("solver.amg_aggressive_levels", amg_aggressive_levels, "must be at least 0");
 #ifndef ISPH2_HAVE_HYPRE
   if (kind == LinearSolverKind::GmresAmg || kind == LinearSolverKind::BicgstabAmg)
     throw std::invalid_argument("solver.type = \"" + name(kind) +

@@ -134,6 +134,13 @@ struct LinearSolverSettings {
   int amg_setup_interval = 10;
   /// BoomerAMG's strength threshold (0.25 is hypre's choice for 2D problems).
   double amg_strong_threshold = 0.25;
+  /// BoomerAMG's aggressive coarsening on this many of the finest levels (multipass
+  /// interpolation there); 0: none. 1: on PySPH's dam break (dx 0.015, adaptive dt), where
+  /// the hierarchy is rebuilt at most steps, a set-up costs 2.5x less and the whole run
+  /// 0.78-0.80x; on the 5 mm dam breaks the solve 0.7-0.8x; on the 5 mm rotating square,
+  /// rebuilt rarely, 4.9 instead of 2.8 iterations and the solve 1.04-1.11x
+  /// (docs/amg_solver.md).
+  int amg_aggressive_levels = 1;
   bool warm_start = true;             ///< start from the previous step's pressure
   bool fail_on_no_convergence = true; ///< a numerical failure (exit 3) rather than a warning
   void validate() const;

@@ -99,10 +99,12 @@ struct Solved {
   SolveReport report;
 };
 
-Solved solveWith(LinearSolverKind kind, const SparseMatrix& A, const Eigen::VectorXd& b) {
+Solved solveWith(LinearSolverKind kind, const SparseMatrix& A, const Eigen::VectorXd& b,
+                 int aggressive_levels = LinearSolverSettings{}.amg_aggressive_levels) {
   LinearSolverSettings s;
   s.kind = kind;
   s.tolerance = 1e-10;
+  s.amg_aggressive_levels = aggressive_levels;
   auto solver = makeLinearSolver(s);
   solver->compute(A);
   Solved out;
@@ -121,15 +123,21 @@ TEST_CASE("the AMG solvers solve the non-symmetric SPH(2) PPE as BiCGSTAB + ILU(
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
   const Solved ilu0 = solveWith(LinearSolverKind::BicgstabIlu0, A, b);
   REQUIRE(ilu0.report.converged);
-  for (auto kind : {LinearSolverKind::GmresAmg, LinearSolverKind::BicgstabAmg}) {
-    const Solved amg = solveWith(kind, A, b);
-    INFO(name(kind) << ": " << amg.report.iterations << " iterations, residual "
-                    << amg.report.residual << " (ILU(0): " << ilu0.report.iterations << ")");
-    CHECK(amg.report.converged);
-    CHECK(amg.report.residual <= 1e-10);
-    CHECK(amg.report.iterations < ilu0.report.iterations);
-    CHECK((amg.x - ilu0.x).norm() <= 1e-8 * ilu0.x.norm());
-  }
+  // Fewer iterations than ILU(0) with the classical hierarchy (GMRES 10, BiCGSTAB 6 against
+  // 14); aggressive coarsening of the finest level (the default, a cheaper set-up) needs more
+  // at this size (GMRES 20) and is only held to the same solution.
+  for (int aggressive : {0, 1})
+    for (auto kind : {LinearSolverKind::GmresAmg, LinearSolverKind::BicgstabAmg}) {
+      const Solved amg = solveWith(kind, A, b, aggressive);
+      INFO(name(kind) << ", aggressive levels " << aggressive << ": " << amg.report.iterations
+                      << " iterations, residual " << amg.report.residual
+                      << " (ILU(0): " << ilu0.report.iterations << ")");
+      CHECK(amg.report.converged);
+      CHECK(amg.report.residual <= 1e-10);
+      if (aggressive == 0)
+        CHECK(amg.report.iterations < ilu0.report.iterations);
+      CHECK((amg.x - ilu0.x).norm() <= 1e-8 * ilu0.x.norm());
+    }
 }
 
 TEST_CASE("AMG iterations stay nearly flat when the particles are refined", "[solver][amg]") {
@@ -198,9 +206,10 @@ Ppe shiftedRows(int n, std::uint32_t seed) {
 TEST_CASE("a kept AMG hierarchy that does not converge on a later matrix is rebuilt for it",
           "[solver][amg]") {
   // Told only the matrices (compute(A)), the solver cannot see that the rows are other
-  // particles and keeps the hierarchy. 3,136 unknowns: the first matrix takes 5 BiCGSTAB (8
-  // GMRES) iterations; the second with the kept hierarchy needed 102 (145), twice the budget
-  // of 50, before the retry (with it 30 + 5).
+  // particles and keeps the hierarchy. 3,136 unknowns, the classical hierarchy (no aggressive
+  // coarsening, as before the retry was added): the first matrix takes 5 BiCGSTAB (8 GMRES)
+  // iterations; the second with the kept hierarchy needed 102 (145), twice the budget of 50,
+  // before the retry (with it 30 + 4).
   const int n = 60;
   const Ppe before = mixedPpe(n, 5);
   const Ppe after = shiftedRows(n, 5);
@@ -209,6 +218,7 @@ TEST_CASE("a kept AMG hierarchy that does not converge on a later matrix is rebu
     LinearSolverSettings s;
     s.kind = kind;
     s.max_iterations = 50;
+    s.amg_aggressive_levels = 0;
     auto solver = makeLinearSolver(s);
     const Eigen::VectorXd b = Eigen::VectorXd::Ones(before.A.rows());
     Eigen::VectorXd x;
@@ -333,6 +343,8 @@ TEST_CASE("bad AMG settings are errors naming the case file, the key and the val
       {"[solver]\ntype = \"gmres_amg\"\namg_setup_interval = 0\n",
        {"solver.amg_setup_interval", "0", "at least 1"}},
       {"[solver]\namg_strong_threshold = 1.5\n", {"solver.amg_strong_threshold", "1.5", "(0, 1)"}},
+      {"[solver]\namg_aggressive_levels = -1\n",
+       {"solver.amg_aggressive_levels", "-1", "at least 0"}},
       {"[solver]\ntype = \"amg\"\n", {"solver.type", "\"amg\"", "gmres_amg", "bicgstab_amg"}},
   };
   for (const auto& [text, parts] : rows) {
