@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -29,13 +30,33 @@ void checkInput(std::span<const Vec2> points, double radius) {
 }
 
 /// Particles sorted by the key of their cell, cells numbered column-major (x major, y minor)
-/// so that the three cells (cx, cy-1..cy+1) form one contiguous key range.
+/// so that the three cells (cx, cy-1..cy+1) form one contiguous key range. The positions are
+/// copied in that order, so that the distance tests read memory in sequence instead of
+/// gathering through sorted_points.
 struct CellIndex {
   Vec2 origin;
   double inverse_cell = 0.0;
   std::int64_t rows = 0;
   std::vector<std::int64_t> sorted_keys;
   std::vector<std::uint32_t> sorted_points;
+  std::vector<Vec2> sorted_positions;
+  /// When the cells are not many more than the points (not a few points flung far apart):
+  /// per key the first sorted index of a key at least as large, so that a key range is two
+  /// look-ups instead of two binary searches. Empty otherwise.
+  std::vector<std::uint32_t> cell_start;
+
+  /// [first, last) of the sorted points with keys in [from, to].
+  std::pair<std::size_t, std::size_t> range(std::int64_t from, std::int64_t to) const {
+    // (A key outside the table, which rounding at the edge of the extent could make, takes
+    // the binary search.)
+    if (from >= 0 && to + 1 < static_cast<std::int64_t>(cell_start.size()))
+      return {cell_start[static_cast<std::size_t>(from)],
+              cell_start[static_cast<std::size_t>(to) + 1]};
+    const auto begin = std::lower_bound(sorted_keys.begin(), sorted_keys.end(), from);
+    const auto end = std::upper_bound(begin, sorted_keys.end(), to);
+    return {static_cast<std::size_t>(begin - sorted_keys.begin()),
+            static_cast<std::size_t>(end - sorted_keys.begin())};
+  }
 
   std::int64_t cellX(const Vec2& r) const {
     return static_cast<std::int64_t>(std::floor((r.x() - origin.x()) * inverse_cell));
@@ -81,9 +102,26 @@ CellIndex buildCellIndex(std::span<const Vec2> points, double radius) {
   std::stable_sort(index.sorted_points.begin(), index.sorted_points.end(), by_key);
 #endif
   index.sorted_keys.resize(points.size());
+  index.sorted_positions.resize(points.size());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t k = 0; k < n; ++k)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
     index.sorted_keys[k] = keys[index.sorted_points[k]];
+    index.sorted_positions[k] = points[index.sorted_points[k]];
+  }
+  // Queried keys run from key(0, 0) to key(columns - 1, rows - 1): the points' cells are
+  // 1 .. columns - 2 (the origin is a cell below and left of them) and each query reaches
+  // one cell further.
+  const auto columns = static_cast<std::int64_t>((hi.x() - lo.x()) / cell) + 3;
+  const double cells = static_cast<double>(columns) * static_cast<double>(index.rows);
+  if (cells <= 4.0 * static_cast<double>(points.size()) + 4096.0) {
+    index.cell_start.resize(static_cast<std::size_t>(columns * index.rows) + 1);
+    std::size_t k = 0;
+    for (std::size_t key = 0; key < index.cell_start.size(); ++key) {
+      while (k < points.size() && index.sorted_keys[k] < static_cast<std::int64_t>(key))
+        ++k;
+      index.cell_start[key] = static_cast<std::uint32_t>(k);
+    }
+  }
   return index;
 }
 
@@ -94,12 +132,10 @@ void searchOne(std::span<const Vec2> points, const CellIndex& index, double radi
   const std::int64_t cx = index.cellX(ri), cy = index.cellY(ri);
   const std::size_t first = out.size();
   for (std::int64_t dx = -1; dx <= 1; ++dx) {
-    const auto begin = std::lower_bound(index.sorted_keys.begin(), index.sorted_keys.end(),
-                                        index.key(cx + dx, cy - 1));
-    const auto end = std::upper_bound(begin, index.sorted_keys.end(), index.key(cx + dx, cy + 1));
-    for (auto it = begin; it != end; ++it) {
-      const std::uint32_t j = index.sorted_points[it - index.sorted_keys.begin()];
-      if (j != i && (points[j] - ri).squaredNorm() < radius2)
+    const auto [begin, end] = index.range(index.key(cx + dx, cy - 1), index.key(cx + dx, cy + 1));
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint32_t j = index.sorted_points[k];
+      if (j != i && (index.sorted_positions[k] - ri).squaredNorm() < radius2)
         out.push_back(j);
     }
   }
