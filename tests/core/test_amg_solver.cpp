@@ -21,6 +21,8 @@
 
 using namespace isph2;
 
+#ifdef ISPH2_HAVE_HYPRE
+
 namespace {
 
 /// A PPE and which particle each of its rows is.
@@ -113,8 +115,6 @@ Solved solveWith(LinearSolverKind kind, const SparseMatrix& A, const Eigen::Vect
 }
 
 } // namespace
-
-#ifdef ISPH2_HAVE_HYPRE
 
 TEST_CASE("the AMG solvers solve the non-symmetric SPH(2) PPE as BiCGSTAB + ILU(0) does",
           "[solver][amg]") {
