@@ -118,7 +118,7 @@ TEST_CASE("the standing wave is the linear mode its case file describes", "[case
   CHECK(v(L / 8, H).x() == Approx(-U)); // the first node: horizontal speed U
   // Divergence- and curl-free (central differences, step 1e-5 m; the field varies on 1/k).
   const double e = 1e-5;
-  for (const Vec2 r : {Vec2(0.03, 0.29), Vec2(0.17, 0.21), Vec2(0.41, 0.05)}) {
+  for (const Vec2& r : {Vec2(0.03, 0.29), Vec2(0.17, 0.21), Vec2(0.41, 0.05)}) {
     const Vec2 dvdx = (v(r.x() + e, r.y()) - v(r.x() - e, r.y())) / (2 * e);
     const Vec2 dvdy = (v(r.x(), r.y() + e) - v(r.x(), r.y() - e)) / (2 * e);
     CHECK(std::abs(dvdx.x() + dvdy.y()) < 1e-6 * U * k);
