@@ -3,7 +3,7 @@
 with the scheme variants below, one process at a time (`nice`, OMP_NUM_THREADS=1,
 OMP_WAIT_POLICY=passive), and what each keeps of the wave and of the surface's particles.
 
-  /usr/bin/python3 bench/standing_wave.py               # every variant (about 5 min)
+  /usr/bin/python3 bench/standing_wave.py               # all 16 variants (about 6 min of CPU)
   /usr/bin/python3 bench/standing_wave.py --only paper biharmonic --until 2
   /usr/bin/python3 bench/standing_wave.py --list
 
