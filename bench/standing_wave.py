@@ -12,7 +12,7 @@ writes 8 frames a period, output.interval = T / 8, so every 8th frame is at the 
   reaches        last time in diagnostics.csv and the exit code (3: a numerical failure)
   KE kept        the kinetic-energy peak (largest over a half period) at t = 3 T (1.2 s for
                  mode 4) and the last one before the run's end, over the first: the wave's
-                 energy kept (inviscid wave: 1; water's viscosity takes 0.25 % per 100 s; a
+                 energy kept (inviscid wave: 1; water's viscosity takes 0.25 % per second; a
                  run that breaks up shows its growth)
   period         twice the mean time between kinetic-energy peaks
   (the surface figures need the lattice: on a disordered start they are not rows)
