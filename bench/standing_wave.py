@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The linear standing wave of cases/standing_wave.toml (mode 4, 3 mm high, on the lattice) run
+"""The linear standing wave of cases/standing_wave.toml (mode 4, 3.2 mm amplitude, on the lattice) run
 with the scheme variants below, one process at a time (`nice`, OMP_NUM_THREADS=1,
 OMP_WAIT_POLICY=passive), and what each keeps of the wave and of the surface's particles.
 
