@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -112,6 +113,13 @@ Solved solveWith(LinearSolverKind kind, const SparseMatrix& A, const Eigen::Vect
   Solved out;
   out.report = solver->solve(b, out.x);
   return out;
+}
+
+/// hypre BiCGSTAB + BoomerAMG with the default settings.
+std::unique_ptr<LinearSolver> bicgstabAmg() {
+  LinearSolverSettings s;
+  s.kind = LinearSolverKind::BicgstabAmg;
+  return makeLinearSolver(s);
 }
 
 } // namespace
@@ -239,9 +247,7 @@ TEST_CASE("a retried AMG solve is reported, one that converges with the kept hie
           "[solver][amg]") {
   const int n = 40;
   const Ppe before = mixedPpe(n, 5);
-  LinearSolverSettings s;
-  s.kind = LinearSolverKind::BicgstabAmg;
-  auto solver = makeLinearSolver(s);
+  auto solver = bicgstabAmg();
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(before.A.rows());
   Eigen::VectorXd x;
   solver->compute(before.A);
@@ -267,9 +273,7 @@ TEST_CASE("an AMG hierarchy is rebuilt when its rows are other particles of the 
   const int n = 40;
   const Ppe before = mixedPpe(n, 5);
   const Ppe after = shiftedRows(n, 5);
-  LinearSolverSettings s;
-  s.kind = LinearSolverKind::BicgstabAmg;
-  auto solver = makeLinearSolver(s);
+  auto solver = bicgstabAmg();
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(before.A.rows());
   Eigen::VectorXd x;
   solver->computeForRows(before.A, before.particle_of);
