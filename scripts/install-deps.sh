@@ -32,6 +32,7 @@
 #                          so its config fails to generate without them, even for our
 #                          serial code (libhdf5-openmpi-dev also pulls it in).
 #   python3-matplotlib     pvpython/plot_observables.py (observables against reference data).
+#   python3-h5py           bench/standing_wave.py reads the runs' particles.h5 frames.
 #   xvfb, xauth            ParaView's VTK here renders through X only; pvbatch aborts with
 #                          no DISPLAY, so the launchers run it under `xvfb-run` (which needs
 #                          xauth).
@@ -67,7 +68,7 @@ PACKAGES="
   paraview-dev python3-paraview python3-dev libopenmpi-dev
   xvfb xauth libgl1-mesa-dri
   libosmesa6-dev libglew-dev ffmpeg
-  python3-matplotlib
+  python3-matplotlib python3-h5py
 "
 
 missing=""
