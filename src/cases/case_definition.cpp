@@ -143,10 +143,16 @@ void validatePeriodic(const CaseDefinition& d) {
       fail("geometry.periodic", "{ lo = " + vec(p.lo) + ", hi = " + vec(p.hi) + " }",
            std::string("length in ") + name + " (" + num(length) +
                ") is not a multiple of resolution.dx = " + num(d.dx));
-    if (d.tank)
-      fail(std::string("geometry.periodic.") + name, "true",
-           "a tank has walls in x and a floor in y; periodic boundaries and a tank exclude each "
-           "other");
+    if (d.tank && axis == 1)
+      fail("geometry.periodic.y", "true",
+           "a tank has a floor in y; with a tank only x may be periodic (a periodic flume)");
+    // A periodic flume: the tank's floor without its side walls, whose seam is the box's.
+    if (d.tank && (std::abs(p.lo.x()) > 1e-9 * d.tank->width ||
+                   std::abs(p.hi.x() - d.tank->width) > 1e-9 * d.tank->width))
+      fail("geometry.periodic", "{ lo = " + vec(p.lo) + ", hi = " + vec(p.hi) + " }",
+           "with a tank, the periodic x range must be the tank's, lo.x = 0 and hi.x = "
+           "geometry.tank.width = " +
+               num(d.tank->width));
   }
   const Vec2 lo(p.x ? p.lo.x() : -INFINITY, p.y ? p.lo.y() : -INFINITY);
   const Vec2 hi(p.x ? p.hi.x() : INFINITY, p.y ? p.hi.y() : INFINITY);
@@ -187,7 +193,8 @@ void validateTimeStep(const CaseDefinition& d) {
          "exceeds the gravity limit time.gravity sqrt(h / |g|) = " + approx(l.gravity) + " s");
 }
 
-/// The standing wave's field is the tank's: walls at x = 0 and the width, floor at y = 0.
+/// The standing wave's field is the tank's: walls (or the periodic seam) at x = 0 and the
+/// width, floor at y = 0.
 void validateStandingWave(const CaseDefinition& d) {
   if (d.initial.velocity != InitialVelocity::StandingWave) {
     if (d.initial.mode != 0)
@@ -200,6 +207,11 @@ void validateStandingWave(const CaseDefinition& d) {
   if (d.initial.mode < 1)
     fail("initial.mode", std::to_string(d.initial.mode),
          "must be 1 or more (half wavelengths across the tank)");
+  // cos(n pi x / W) repeats over W only for even n.
+  if (d.periodic.x && d.initial.mode % 2 != 0)
+    fail("initial.mode", std::to_string(d.initial.mode),
+         "must be even in a periodic flume (geometry.periodic.x): an odd mode does not repeat "
+         "over the tank's width");
 }
 
 void validatePhysicsAndInitial(const CaseDefinition& d) {

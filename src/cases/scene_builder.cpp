@@ -54,14 +54,16 @@ void addFluidBlocks(const CaseDefinition& def, ParticleSet& p) {
 /// particles. ceil(support / dx) layers let a wall particle's support be filled too.
 /// A wave maker replaces the left wall above the floor by a piston: its layer 0 are piston
 /// particles (PPE unknowns like wall particles), its other layers dummies that mirror them
-/// (dummyMirrors) and move with them (movePiston); the floor runs on under it.
+/// (dummyMirrors) and move with them (movePiston); the floor runs on under it. A tank that is
+/// periodic in x (a periodic flume) has no side walls: the floor's row closes on itself.
 void addTank(const CaseDefinition& def, ParticleSet& p) {
   const Tank& tank = *def.tank;
   const double support = kernelSupport(makeKernel(def.scheme.kernel, def.scheme.h_over_dx * def.dx));
   const int layers = static_cast<int>(std::ceil(support / def.dx - 1e-9));
   const int nx = cellsIn(tank.width, def.dx), ny = cellsIn(tank.height, def.dx);
   const double rho = def.physics.density, m = rho * def.dx * def.dx;
-  for (int i = -layers; i < nx + layers; ++i)
+  const int side_layers = def.periodic.x ? 0 : layers; // a periodic flume: the floor only
+  for (int i = -side_layers; i < nx + side_layers; ++i)
     for (int j = -layers; j < ny; ++j) {
       const int layer_x = i < 0 ? -i - 1 : (i >= nx ? i - nx : -1);
       const int layer_y = j < 0 ? -j - 1 : -1;
@@ -105,7 +107,7 @@ ParticleSet buildParticles(const CaseDefinition& def) {
   return p;
 }
 
-std::vector<std::int64_t> dummyMirrors(const ParticleSet& p) {
+std::vector<std::int64_t> dummyMirrors(const ParticleSet& p, const Periodicity& periodic) {
   std::vector<std::int64_t> mirror(p.size(), -1);
   std::vector<Vec2> boundary;
   std::vector<std::size_t> index;
@@ -121,13 +123,13 @@ std::vector<std::int64_t> dummyMirrors(const ParticleSet& p) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.volume[i] > 0.0)
       spacing = std::min(spacing, std::sqrt(p.volume[i]));
-  const NeighbourList nl = findNeighbours(boundary, 6.0 * spacing);
+  const NeighbourList nl = findNeighbours(boundary, 6.0 * spacing, periodic);
   for (std::size_t a = 0; a < boundary.size(); ++a) {
     if (p.kind[index[a]] != Kind::Dummy)
       continue;
     double best = std::numeric_limits<double>::max();
     for (std::uint32_t b : nl.row(a)) {
-      const double d = (boundary[b] - boundary[a]).squaredNorm();
+      const double d = periodic.minimumImage(boundary[b] - boundary[a]).squaredNorm();
       const bool mirrorable = p.kind[index[b]] == Kind::Wall || p.kind[index[b]] == Kind::Piston;
       if (mirrorable && d < best) {
         best = d;
@@ -138,9 +140,9 @@ std::vector<std::int64_t> dummyMirrors(const ParticleSet& p) {
   return mirror;
 }
 
-std::vector<Vec2> wallNormals(const ParticleSet& p, double radius) {
+std::vector<Vec2> wallNormals(const ParticleSet& p, double radius, const Periodicity& periodic) {
   std::vector<Vec2> normal(p.size(), Vec2::Zero());
-  const NeighbourList nl = findNeighbours(p.position, radius);
+  const NeighbourList nl = findNeighbours(p.position, radius, periodic);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Wall && p.kind[i] != Kind::Piston)
       continue;
@@ -148,9 +150,10 @@ std::vector<Vec2> wallNormals(const ParticleSet& p, double radius) {
     // particles' mean offset points away from the fluid.
     Vec2 sum = Vec2::Zero();
     for (std::uint32_t j : nl.row(i))
-      if (p.kind[j] != Kind::Fluid)
-        sum += (1.0 - (p.position[j] - p.position[i]).norm() / radius) *
-               (p.position[j] - p.position[i]);
+      if (p.kind[j] != Kind::Fluid) {
+        const Vec2 offset = periodic.minimumImage(p.position[j] - p.position[i]);
+        sum += (1.0 - offset.norm() / radius) * offset;
+      }
     if (sum.norm() > 0.0)
       normal[i] = sum.normalized();
   }

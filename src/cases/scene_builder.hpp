@@ -23,12 +23,16 @@ ParticleSet buildParticles(const CaseDefinition& definition);
 
 /// For every dummy particle, the wall or piston particle whose pressure it takes (index into
 /// the set); -1 for other kinds. Computed from positions: the nearest wall or piston particle
-/// (a piston's dummies lie behind its face, nearer to it than to the floor).
-std::vector<std::int64_t> dummyMirrors(const ParticleSet& particles);
+/// (a piston's dummies lie behind its face, nearer to it than to the floor); distances by the
+/// minimum image in `periodic` directions.
+std::vector<std::int64_t> dummyMirrors(const ParticleSet& particles,
+                                       const Periodicity& periodic = {});
 
 /// Outward unit normal of every wall particle (towards its dummy layers), 0 for other kinds:
 /// the direction of the weighted mean offset to the wall and dummy particles within
-/// `radius`. Computed once, from the initial (fixed) walls.
-std::vector<Vec2> wallNormals(const ParticleSet& particles, double radius);
+/// `radius`. Computed once, from the initial (fixed) walls. In `periodic` directions the
+/// offsets are minimum images, so the floor's normal at a periodic flume's seam is the floor's.
+std::vector<Vec2> wallNormals(const ParticleSet& particles, double radius,
+                              const Periodicity& periodic = {});
 
 } // namespace isph2

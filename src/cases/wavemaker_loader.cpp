@@ -121,6 +121,9 @@ void validateWaveSections(const CaseDefinition& d) {
   if (!d.tank)
     fail("wave_maker.motion", d.wave_maker->goring() ? "\"goring\"" : "\"table\"",
          "needs geometry.tank (the piston replaces its left wall)");
+  if (d.periodic.x)
+    fail("wave_maker.motion", d.wave_maker->goring() ? "\"goring\"" : "\"table\"",
+         "needs the tank's left wall, which a periodic flume (geometry.periodic.x) has not");
   if (!(d.wave_maker->start >= 0.0) || !std::isfinite(d.wave_maker->start))
     fail("wave_maker.start", num(d.wave_maker->start), "must be zero or positive");
   if (const GoringMotion* g = d.wave_maker->goring())

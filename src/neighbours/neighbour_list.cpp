@@ -225,8 +225,12 @@ NeighbourList findNeighbours(std::span<const Vec2> points, double radius,
         if ((sx == 0 && sy == 0) || (sx != 0 && !periodic.x) || (sy != 0 && !periodic.y))
           continue;
         const Vec2 image = points[i] + Vec2(sx * length.x(), sy * length.y());
-        if ((image.array() > (periodic.lo.array() - radius)).all() &&
-            (image.array() < (periodic.hi.array() + radius)).all()) {
+        // Only the periodic directions bound the images: in the others lo and hi mean nothing.
+        const bool near_x = !periodic.x || (image.x() > periodic.lo.x() - radius &&
+                                            image.x() < periodic.hi.x() + radius);
+        const bool near_y = !periodic.y || (image.y() > periodic.lo.y() - radius &&
+                                            image.y() < periodic.hi.y() + radius);
+        if (near_x && near_y) {
           extended.push_back(image);
           image_of.push_back(static_cast<std::uint32_t>(i));
         }

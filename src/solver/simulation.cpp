@@ -96,8 +96,8 @@ struct Simulation::Impl {
         kernel(makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx)),
         w_dx(std::visit([&](const auto& k) { return k.w(d.dx); }, kernel)),
         viscous(d.physics.kinematic_viscosity > 0.0), sph2_needed(needsSph2(d.scheme, viscous)),
-        noise_damping(d.scheme.noise_damping > 0.0), mirror(dummyMirrors(state)),
-        wall_normal(wallNormals(state, kernelSupport(kernel))),
+        noise_damping(d.scheme.noise_damping > 0.0), mirror(dummyMirrors(state, d.periodic)),
+        wall_normal(wallNormals(state, kernelSupport(kernel), d.periodic)),
         solver(makeLinearSolver(d.scheme.solver)),
         near_surface_det(
             d.scheme.surface.method == SurfaceMethod::None ? -1.0 : d.scheme.ppe.near_surface_det) {

@@ -133,6 +133,53 @@ TEST_CASE("the standing wave is the linear mode its case file describes", "[case
   CHECK(fastest == Approx(U).epsilon(0.15));
 }
 
+TEST_CASE("the periodic flume is the walled standing wave without its side walls", "[cases]") {
+  const CaseDefinition walled = loadCase(casePath("standing_wave.toml"));
+  const CaseDefinition flume = loadCase(casePath("standing_wave_flume.toml"));
+  REQUIRE(flume.tank);
+  CHECK(flume.periodic.x);
+  CHECK_FALSE(flume.periodic.y);
+  CHECK(flume.periodic.hi.x() == flume.tank->width);
+  const ParticleSet a = buildParticles(walled), b = buildParticles(flume);
+  // The same water and the same wave.
+  std::vector<std::size_t> fluid_a, fluid_b;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a.kind[i] == Kind::Fluid)
+      fluid_a.push_back(i);
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (b.kind[i] == Kind::Fluid)
+      fluid_b.push_back(i);
+  REQUIRE(fluid_a.size() == fluid_b.size());
+  for (std::size_t k = 0; k < fluid_a.size(); ++k) {
+    CHECK(a.position[fluid_a[k]] == b.position[fluid_b[k]]);
+    CHECK(a.velocity[fluid_a[k]] == b.velocity[fluid_b[k]]);
+  }
+  // The floor only, its normal straight down everywhere, the seam's wall particles included,
+  // and every dummy takes the wall particle straight above it.
+  const double support = 2.0 * flume.scheme.h_over_dx * flume.dx; // Wendland C2
+  const std::vector<Vec2> normal = wallNormals(b, support, flume.periodic);
+  const std::vector<std::int64_t> mirror = dummyMirrors(b, flume.periodic);
+  std::size_t walls = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.kind[i] == Kind::Fluid)
+      continue;
+    INFO("boundary particle " << i << " at (" << b.position[i].x() << ", " << b.position[i].y()
+                              << ")");
+    CHECK(b.position[i].x() > 0.0);
+    CHECK(b.position[i].x() < flume.tank->width);
+    CHECK(b.position[i].y() < 0.0);
+    if (b.kind[i] == Kind::Wall) {
+      ++walls;
+      CHECK(normal[i].x() == Approx(0.0).margin(1e-12));
+      CHECK(normal[i].y() == Approx(-1.0));
+    } else {
+      REQUIRE(mirror[i] >= 0);
+      CHECK(b.position[static_cast<std::size_t>(mirror[i])].x() == Approx(b.position[i].x()));
+    }
+  }
+  CHECK(walls == 50); // one row of 0.5 m / 1 cm
+}
+
 TEST_CASE("absent keys keep the structs' defaults", "[cases]") {
   const CaseDefinition d = loadCase(casePath("dam_break.toml"));
   CHECK(d.scheme.h_over_dx == SchemeSettings::isph2().h_over_dx);

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 using namespace isph2;
@@ -76,4 +77,27 @@ TEST_CASE("neighbour search rejects bad input with a clear message", "[neighbour
   points[4].x() = std::nan("");
   CHECK_THROWS_WITH(findNeighbours(points, 1.5), Catch::Contains("point 4"));
   CHECK(findNeighbours(std::vector<Vec2>{}, 1.0).particleCount() == 0);
+}
+
+TEST_CASE("a box periodic in x only finds the images across x at any height",
+          "[neighbours][periodic]") {
+  // lo.y and hi.y mean nothing when y is not periodic (a periodic flume's box may give 0
+  // for both): points far above them still see their neighbours across the x seam.
+  Periodicity periodic;
+  periodic.x = true;
+  periodic.lo = Vec2(0.0, 0.0);
+  periodic.hi = Vec2(1.0, 0.0);
+  const std::vector<Vec2> points = {
+      {0.02, 0.5}, {0.97, 0.5}, {0.5, 0.5}, {0.02, -3.0}, {0.99, -3.0}};
+  const NeighbourList nl = findNeighbours(points, 0.1, periodic);
+  auto row = [&](std::size_t i) {
+    std::vector<std::uint32_t> r(nl.row(i).begin(), nl.row(i).end());
+    std::sort(r.begin(), r.end());
+    return r;
+  };
+  CHECK(row(0) == std::vector<std::uint32_t>{1});
+  CHECK(row(1) == std::vector<std::uint32_t>{0});
+  CHECK(row(2).empty());
+  CHECK(row(3) == std::vector<std::uint32_t>{4});
+  CHECK(row(4) == std::vector<std::uint32_t>{3});
 }

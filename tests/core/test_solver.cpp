@@ -39,6 +39,37 @@ TEST_CASE("I-SPH(2) hydrostatic tank stays at rest with the hydrostatic bottom p
   CHECK(sim.diagnostics().ppe_converged);
 }
 
+TEST_CASE("a periodic flume at rest stays at rest: the floor closes on itself at the seam",
+          "[solver][periodic]") {
+  // The tank periodic in x: no side walls; the water at the seam x = 0 = W must feel the
+  // floor and the water across the seam exactly as everywhere else.
+  CaseDefinition d = hydrostaticTank(0.02);
+  d.periodic.x = true;
+  d.periodic.lo = Vec2(0.0, 0.0);
+  d.periodic.hi = Vec2(d.tank->width, 0.0);
+  REQUIRE_NOTHROW(d.validate());
+  const ParticleSet start = buildParticles(d);
+  for (std::size_t i = 0; i < start.size(); ++i)
+    if (start.kind[i] != Kind::Fluid)
+      REQUIRE(start.position[i].y() < 0.0); // the floor only
+  Simulation sim(d, start);
+  for (int s = 0; s < 300; ++s)
+    sim.step();
+  const auto o = observe(d, sim.state());
+  INFO("t = " << o[0] << ": p_bottom " << o[1] << " vs rho g H " << o[2] << ", max speed " << o[3]
+              << " (limit " << o[4] << ")");
+  CHECK(std::abs(o[1] - o[2]) <= 0.02 * o[2]);
+  CHECK(o[3] < o[4]);
+  // Columns at the seam move as the middle ones: every fluid particle within 1e-3 dx of x.
+  double moved = 0.0;
+  for (std::size_t i = 0; i < start.size(); ++i)
+    if (start.kind[i] == Kind::Fluid)
+      moved = std::max(
+          moved,
+          std::abs(d.periodic.minimumImage(sim.state().position[i] - start.position[i]).x()));
+  CHECK(moved < 1e-3 * d.dx);
+}
+
 TEST_CASE("rotating-square initial pressure: the series gives -0.1473 rho omega^2 L^2 at the "
           "centre",
           "[solver]") {
