@@ -3,7 +3,7 @@
 with the scheme variants below, one process at a time (`nice`, OMP_NUM_THREADS=1,
 OMP_WAIT_POLICY=passive), and what each keeps of the wave and of the surface's particles.
 
-  /usr/bin/python3 bench/standing_wave.py               # all 16 variants (about 6 min of CPU)
+  /usr/bin/python3 bench/standing_wave.py               # all 20 variants (about 9 min of CPU)
   /usr/bin/python3 bench/standing_wave.py --only paper biharmonic --until 2
   /usr/bin/python3 bench/standing_wave.py --list
 
@@ -45,7 +45,10 @@ def linear_period(mode):
     k = mode * np.pi / WIDTH
     return 2 * np.pi / np.sqrt(G * k * np.tanh(k * DEPTH))
 BIHARMONIC = ["scheme.noise_damping=4", "scheme.noise_damping_form=biharmonic"]
-# name: (--scheme preset or None, --set overrides)
+FLUME = "cases/standing_wave_flume.toml"  # the same wave, periodic in x: no side walls
+# the wall rows' extrapolation along the wall with the fluid's gradient, the guard at dx/2
+WALLS = ["scheme.wall_extrapolation=fluid_gradient", "scheme.wall_guard_gap=0.5"]
+# name: (--scheme preset or None, --set overrides[, case file instead of CASE])
 RUNS = {
     "paper": (None, []),
     "paper_dt5e-4": (None, ["time.dt=5e-4"]),
@@ -65,7 +68,17 @@ RUNS = {
     "disordered_biharmonic_shifting": (None, ["initial.disorder=0.25"] + BIHARMONIC +
                                        ["scheme.shifting.enabled=true"]),
     "conventional": ("conventional", []),
+    "walls_fluid_gradient": (None, WALLS),
+    "walls_fluid_gradient_dt5e-4": (None, WALLS + ["time.dt=5e-4"]),
+    "flume": (None, [], FLUME),
+    "flume_dt5e-4": (None, ["time.dt=5e-4"], FLUME),
 }
+
+
+def spec(name):
+    """(preset, sets, case file) of a variant."""
+    preset, sets, *case = RUNS[name]
+    return preset, sets, case[0] if case else CASE
 
 
 def diagnostics(out):
@@ -120,11 +133,12 @@ def surface_figures(out, width, period):
         return spacing, zigzag, lift, drift, times[same[-1]]
 
 
-def run(name, preset, sets, args):
+def run(name, args):
+    preset, sets, case = spec(name)
     out = os.path.join(args.out, name)
     modes = [int(s.split("=")[1]) for s in sets if s.startswith("initial.mode=")]
     period = linear_period(modes[-1] if modes else MODE)
-    cmd = ["nice", args.isph2, "run", os.path.join(ROOT, CASE), "--until", str(args.until),
+    cmd = ["nice", args.isph2, "run", os.path.join(ROOT, case), "--until", str(args.until),
            "--out", out, "--set", f"output.interval={period / 8!r}"]
     if preset:
         cmd += ["--scheme", preset]
@@ -147,7 +161,8 @@ def run(name, preset, sets, args):
         tail = f"{s0:.2f} -> {s1:.2f} (t {at:.2f}) | {zig:.1f} | {lift:+.0f} | {drift:.2f}"
     else:
         tail = "- | - | - | -"
-    return (f"| {name} | {' '.join(sets) or '-'}{' --scheme ' + preset if preset else ''} | "
+    where = "" if case == CASE else f" {case}"
+    return (f"| {name} | {' '.join(sets) or '-'}{' --scheme ' + preset if preset else ''}{where} | "
             f"{diag[-1]['time']:.3f} (rc {rc}) | {kept3:.3f}, {kept:.3f} | {period:.4f} | {tail} | {cpu:.1f} |")
 
 
@@ -161,8 +176,9 @@ def main():
     p.add_argument("--list", action="store_true", help="print the variants and exit")
     args = p.parse_args()
     if args.list:
-        for name, (preset, sets) in RUNS.items():
-            print(f"{name}: {' '.join(sets) or '(the case as shipped)'}{' --scheme ' + preset if preset else ''}")
+        for name in RUNS:
+            preset, sets, case = spec(name)
+            print(f"{name}: {case} {' '.join(sets) or '(as shipped)'}{' --scheme ' + preset if preset else ''}")
         return 0
     if not os.access(args.isph2, os.X_OK):
         sys.exit(f"standing_wave.py: no isph2 binary at {args.isph2} (build first: sh scripts/build.sh)")
@@ -172,8 +188,7 @@ def main():
              "|---|---|---|---|---|---|---|---|---|---|"]
     print("\n".join(lines), flush=True)
     for name in args.only or RUNS:
-        preset, sets = RUNS[name]
-        line = run(name, preset, sets, args)
+        line = run(name, args)
         print(line, flush=True)
         lines.append(line)
     summary = os.path.join(args.out, "summary.md")

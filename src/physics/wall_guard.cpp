@@ -5,7 +5,8 @@ namespace isph2 {
 std::size_t removeWallApproach(const Geometry& g, std::span<const Kind> kind,
                                std::span<const Vec2> wall_normal, double dx,
                                std::span<Vec2> vectors, std::span<const Vec2> wall_velocity,
-                               std::vector<std::pair<std::uint32_t, Vec2>>* removed) {
+                               std::vector<std::pair<std::uint32_t, Vec2>>* removed,
+                               double gap_fraction) {
   const auto& nl = g.neighbours;
   std::size_t changed = 0;
   for (std::size_t i = 0; i < g.particleCount(); ++i) {
@@ -22,7 +23,7 @@ std::size_t removeWallApproach(const Geometry& g, std::span<const Kind> kind,
       const double sideways = (g.r_ij[k] - gap * n).norm();
       const double into =
           (wall_velocity.empty() ? vectors[i] : Vec2(vectors[i] - wall_velocity[j])).dot(n);
-      if (gap < dx && sideways < 0.5 * dx && into > 0.0) {
+      if (gap < gap_fraction * dx && sideways < 0.5 * dx && into > 0.0) {
         vectors[i] -= into * n;
         ++changed;
         if (removed)

@@ -119,7 +119,26 @@ std::int64_t fluidRow(const Geometry& g, const PpeStencil& stencil, const PpeInp
   return -1;
 }
 
-/// p_w - sum_f a_wf p_f = sum_f a_wf rho0 g . (r_w - r_f), a_wf = w_wf / sum_f w_wf.
+} // namespace
+
+Vec2 wallExtrapolationGradient(const PpeInputs& in, std::size_t w, std::size_t f,
+                               const Vec2& wall_acceleration) {
+  Vec2 G = -in.density * wall_acceleration;
+  if (in.gravity)
+    G += in.density * *in.gravity;
+  if (in.fluid_pressure_gradient.empty() || in.extrapolation_normal.empty())
+    return G;
+  const Vec2& n = in.extrapolation_normal[w];
+  const Vec2& fluid = in.fluid_pressure_gradient[f];
+  if (!fluid.allFinite())
+    return G;
+  return G.dot(n) * n + (fluid - fluid.dot(n) * n);
+}
+
+namespace {
+
+/// p_w - sum_f a_wf p_f = sum_f a_wf G_wf . (r_w - r_f), a_wf = w_wf / sum_f w_wf, G_wf from
+/// wallExtrapolationGradient (rho0 (g - a_w) by default).
 void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::size_t i, int row,
              RowEntries& entries, double& rhs) {
   double weight = 0.0;
@@ -139,9 +158,7 @@ void wallRow(const Geometry& g, const PpeInputs& in, const PpeSystem& s, std::si
     if (in.kind[f] != Kind::Fluid)
       continue;
     const double a = g.w_ij[k] / weight;
-    if (in.gravity)
-      rhs -= a * in.density * in.gravity->dot(g.r_ij[k]); // r_ij = r_f - r_w
-    rhs += a * in.density * acceleration.dot(g.r_ij[k]);
+    rhs -= a * wallExtrapolationGradient(in, i, f, acceleration).dot(g.r_ij[k]); // r_ij = r_f - r_w
     // Interior fluid rows see the wall through the divergence of v*; free-surface fluid has
     // no PPE row, so its approach is stopped here.
     if (!in.velocity.empty() && !in.wall_normal.empty() && in.free_surface[f])

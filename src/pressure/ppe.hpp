@@ -47,6 +47,12 @@ struct PpeInputs {
   /// Adams 2012), so the fluid follows a decelerating paddle instead of parting from it.
   /// Empty: walls at rest.
   std::span<const Vec2> previous_velocity;
+  /// WallExtrapolation::FluidGradient: per particle, the wall particles' outward normals
+  /// and the fluid's pressure gradient of the previous step. A wall row then extrapolates
+  /// fluid particle f's pressure with rho (g - a_w) . n along the normal n and with f's own
+  /// gradient along the wall. Empty (the default, and before the first step): rho (g - a_w).
+  std::span<const Vec2> extrapolation_normal;
+  std::span<const Vec2> fluid_pressure_gradient;
 };
 
 struct PpeSystem {
@@ -66,6 +72,13 @@ struct PpeSystem {
   std::vector<double> scratch_value;
   std::vector<std::size_t> scratch_count;
 };
+
+/// The pressure gradient with which the row of wall particle w extrapolates fluid particle
+/// f's pressure onto w: rho (g - a_w) (a_w the wall's acceleration), or, with
+/// PpeInputs::fluid_pressure_gradient, f's own gradient along the wall and rho (g - a_w) . n n
+/// across it (n = extrapolation_normal[w]; a non-finite fluid gradient falls back).
+Vec2 wallExtrapolationGradient(const PpeInputs& in, std::size_t w, std::size_t f,
+                               const Vec2& wall_acceleration);
 
 /// Assembles A p = b for lap p = source (source per particle). Reuses `system`'s storage.
 void assemblePpe(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,

@@ -47,6 +47,9 @@ constexpr EnumNames<ViscousLaplacian, 2> viscous_laplacians{
     {{ViscousLaplacian::Sph2, "sph2"}, {ViscousLaplacian::Morris, "morris"}}};
 constexpr EnumNames<NoiseDampingForm, 2> noise_damping_forms{
     {{NoiseDampingForm::Viscous, "viscous"}, {NoiseDampingForm::Biharmonic, "biharmonic"}}};
+constexpr EnumNames<WallExtrapolation, 2> wall_extrapolations{
+    {{WallExtrapolation::Hydrostatic, "hydrostatic"},
+     {WallExtrapolation::FluidGradient, "fluid_gradient"}}};
 
 [[noreturn]] void fail(const char* key, double value, const char* requirement) {
   throw std::invalid_argument(std::string(key) + " = " + std::to_string(value) + ": " +
@@ -100,6 +103,12 @@ std::string name(ViscousLaplacian v) {
 NoiseDampingForm parseNoiseDampingForm(std::string_view s) {
   return parseEnumName(s, noise_damping_forms, "noise damping form");
 }
+WallExtrapolation parseWallExtrapolation(std::string_view s) {
+  return parseEnumName(s, wall_extrapolations, "wall extrapolation");
+}
+std::string name(WallExtrapolation v) {
+  return enumName(v, wall_extrapolations);
+}
 std::string name(NoiseDampingForm v) {
   return enumName(v, noise_damping_forms);
 }
@@ -111,6 +120,9 @@ void PpeSettings::validate() const {
     fail("scheme.alpha", alpha, "must be in [0, 1)");
   if (!(composite_penalty > 0.0 && composite_penalty <= 1.0))
     fail("scheme.composite_penalty", composite_penalty, "must be in (0, 1]");
+  if (!(wall_guard_gap >= 0.0 && wall_guard_gap <= 1.0))
+    fail("scheme.wall_guard_gap", wall_guard_gap,
+         "must be in [0, 1] (spacings in front of a wall particle; 0: no guard)");
 }
 
 void LinearSolverSettings::validate() const {

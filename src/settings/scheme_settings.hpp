@@ -62,6 +62,11 @@ enum class ViscousLaplacian { Sph2, Morris };
 /// Biharmonic -lambda N~ N~: N~'s eigenvalues are real and non-positive, so its square damps
 /// too, but a resolved flow's small deviation only by its square (docs/projection_stability.md).
 enum class NoiseDampingForm { Viscous, Biharmonic };
+/// How a wall row extrapolates the fluid's pressure onto its wall particle along the wall:
+/// Hydrostatic, with rho (g - a_wall) only (Adami, Hu & Adams 2012); FluidGradient, with the
+/// fluid's own pressure gradient of the previous step for the tangential part (the normal
+/// part stays rho (g - a_wall) . n, the wall's Neumann condition) [choice, ours].
+enum class WallExtrapolation { Hydrostatic, FluidGradient };
 
 /// Parse / print the names used in case files and on the command line. parse* throw
 /// std::invalid_argument naming the value and listing the accepted names.
@@ -73,6 +78,7 @@ GradientKernel parseGradientKernel(std::string_view s);
 LinearSolverKind parseLinearSolverKind(std::string_view s);
 ViscousLaplacian parseViscousLaplacian(std::string_view s);
 NoiseDampingForm parseNoiseDampingForm(std::string_view s);
+WallExtrapolation parseWallExtrapolation(std::string_view s);
 std::string name(PpeLaplacian v);
 std::string name(DivergenceForm v);
 std::string name(PressureGradientForm v);
@@ -81,6 +87,7 @@ std::string name(GradientKernel v);
 std::string name(LinearSolverKind v);
 std::string name(ViscousLaplacian v);
 std::string name(NoiseDampingForm v);
+std::string name(WallExtrapolation v);
 
 struct PpeSettings {
   PpeLaplacian laplacian = PpeLaplacian::Sph2;
@@ -97,6 +104,17 @@ struct PpeSettings {
   /// 5 mm dam break it threw such particles back from the far wall at 10 m/s (measured).
   /// Without it, the kinematic wall guard (physics/wall_guard) stops the approach.
   bool wall_approach_pressure = false;
+  /// Hydrostatic (the default) is exact for water at rest but not for water that accelerates
+  /// along the wall: at a standing wave's antinode the wall particles above and below the
+  /// water line took g where the water had g + a, and the row next to the wall came apart
+  /// (docs/projection_stability.md, "What breaks the standing wave").
+  WallExtrapolation wall_extrapolation = WallExtrapolation::Hydrostatic;
+  /// The kinematic wall guard (physics/wall_guard) stops fluid moving into a wall once it
+  /// is closer than this many dx to a wall particle along its normal; 0 switches it off.
+  /// At rest the first fluid column sits 1 dx from the wall layer, so the default 1 stops
+  /// every approach, also the first column's oscillation in a wave; 0.5 lets fluid come up
+  /// to the wall's face (half a spacing in front of its particles).
+  double wall_guard_gap = 1.0;
   /// Negative pressures set to 0 after the solve [choice; the paper is silent]: for
   /// violent free-surface flows (dam break) where suction spikes in thin sheets and splash
   /// pulled particles at 6 m/s; wrong where the flow has real negative pressure (the

@@ -85,6 +85,9 @@ struct Simulation::Impl {
   CompositePpe composite;      ///< the least-squares PPE, when the scheme uses it
   CompatibleKernel compatible; ///< built after the surface detection when the scheme uses it
   std::vector<Vec2> start_position;
+  /// WallExtrapolation::FluidGradient: grad p of the last committed step (empty before the
+  /// first, and after a restart: that step's wall rows are hydrostatic) and of this one.
+  std::vector<Vec2> last_pressure_gradient, pending_pressure_gradient;
   /// Energies at the last account() of this step (after the last one: the step's own).
   Energies budget_mark;
   /// This step's size, chosen once at its start (planStep): every phase integrates over
@@ -236,6 +239,11 @@ struct Simulation::Impl {
       in.wall_normal = wall_normal;
     in.dt = plan.dt;
     in.previous_velocity = state.velocity; // a moving piston's acceleration
+    if (def.scheme.ppe.wall_extrapolation == WallExtrapolation::FluidGradient &&
+        !last_pressure_gradient.empty()) {
+      in.extrapolation_normal = wall_normal;
+      in.fluid_pressure_gradient = last_pressure_gradient;
+    }
     return in;
   }
 
@@ -366,10 +374,12 @@ struct Simulation::Impl {
 
   /// v -= dt/rho G p at fluid particles.
   void subtractPressureGradient() {
-    const std::vector<Vec2> grad = pressureGradientOf(next.pressure);
+    std::vector<Vec2> grad = pressureGradientOf(next.pressure);
     for (std::size_t i = 0; i < next.size(); ++i)
       if (next.kind[i] == Kind::Fluid)
         next.velocity[i] -= plan.dt / next.density[i] * grad[i];
+    if (def.scheme.ppe.wall_extrapolation == WallExtrapolation::FluidGradient)
+      pending_pressure_gradient = std::move(grad); // the next step's wall rows, if it commits
   }
 
   /// The step's pressure gradient G p of a pressure field (per particle).
@@ -446,7 +456,7 @@ struct Simulation::Impl {
   void stopAtWalls(std::vector<std::pair<std::uint32_t, Vec2>>* removed = nullptr) {
     if (def.tank)
       removeWallApproach(geometry, next.kind, wall_normal, def.dx, next.velocity, next.velocity,
-                         removed);
+                         removed, def.scheme.ppe.wall_guard_gap);
   }
 
   /// OPS on the geometry at r* (the positions moved by dt^2 |grad p| / rho since).
@@ -603,6 +613,7 @@ struct Simulation::Impl {
     account(diag.energy_change.shift);
     recordDiagnostics();
     std::swap(state, next); // commit only a step that passed every check
+    last_pressure_gradient.swap(pending_pressure_gradient);
     return diag;
   }
 };

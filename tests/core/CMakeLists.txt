@@ -17,6 +17,7 @@ add_executable(isph2_core_tests
   test_time_step.cpp
   test_projection.cpp
   test_step_map.cpp
+  test_wall_extrapolation.cpp
 )
 target_link_libraries(isph2_core_tests PRIVATE isph2_core Catch2::Catch2)
 isph2_set_warnings(isph2_core_tests)

@@ -163,7 +163,7 @@ TEST_CASE("a moving wall's PPE row takes its acceleration: p_w = sum a (p_f + rh
     if (kind[i] == Kind::Piston)
       v[i] = Vec2(0.02, 0.0); // from rest to 0.02 m/s in dt: a_w = 2 m/s^2 in +x
   }
-  PpeInputs in{kind, surface, mirror, r, std::nullopt, rho, v, normal, dt, {}};
+  PpeInputs in{kind, surface, mirror, r, std::nullopt, rho, v, normal, dt, {}, {}, {}};
   const std::vector<double> source(r.size(), 0.0);
   PpeSystem at_rest, accelerating;
   assemblePpe(g, stencil, in, source, at_rest);
