@@ -240,7 +240,7 @@ struct Simulation::Impl {
     in.dt = plan.dt;
     in.previous_velocity = state.velocity; // a moving piston's acceleration
     if (def.scheme.ppe.wall_extrapolation == WallExtrapolation::FluidGradient &&
-        !last_pressure_gradient.empty()) {
+        last_pressure_gradient.size() == next.size()) {
       in.extrapolation_normal = wall_normal;
       in.fluid_pressure_gradient = last_pressure_gradient;
     }
