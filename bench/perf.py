@@ -6,7 +6,7 @@ the 5 mm dam break to t = 3 s, and memory per particle.
     /usr/bin/python3 bench/perf.py [--bin build/bin/isph2] [--out out/perf]
         [--only profile,output,scaling,threads,memory,solvers] [--steps 200] [--square-steps 100]
         [--solvers bicgstab_ilu0,bicgstab_ilu0@1e-10,bicgstab_amg:1,bicgstab_amg,gmres_amg]
-        [--solver-dx 0.02,0.01,0.005]
+        [--solver-dx 0.02,0.01,0.005] [--threads-set KEY=VALUE ...]
         [--repeats 2] [--compare OLD_BIN [--compare-steps 100]]
         [--results bench/results/perf.md]
 
@@ -16,6 +16,8 @@ runs. Timings are wall-clock (diagnostics.csv's s_* columns) and inflated by oth
 the machine: the load average is printed with each section, and ratios are measured within
 one section, runs interleaved. --compare OLD_BIN adds a lever section: the same cases with
 OLD_BIN and --bin, interleaved, their ms/step and whether the diagnostics agree bitwise.
+A solver spec of the solvers section may end in +zero (every solve from x = 0:
+solver.warm_start = false); --threads-set passes --set KEY=VALUE to the thread runs.
 About 20-40 min on this 2-core machine, depending on load.
 """
 import argparse
@@ -189,15 +191,17 @@ def section_scaling(a):
 
 
 def section_threads(a, per_frame_ms):
-    say(f"## Two-thread speed-up (dam break dx 5 mm, I-SPH(2), {a.steps} steps, interleaved; "
-        f"{load()})")
+    extra = "".join(f", --set {kv}" for kv in a.threads_set)
+    say(f"## Two-thread speed-up (dam break dx 5 mm, I-SPH(2), {a.steps} steps{extra}, "
+        f"interleaved; {load()})")
     say()
     res = {1: [], 2: []}
     for k in range(a.repeats):
         for t in (1, 2):
             before = os.getloadavg()[0]
             r = run(a.bin, DAM, os.path.join(a.out, f"threads{t}_{k}"),
-                    ["--scheme", "isph2", *steps_args(5e-4, a.steps)], threads=t)
+                    ["--scheme", "isph2", *steps_args(5e-4, a.steps),
+                     *[x for kv in a.threads_set for x in ("--set", kv)]], threads=t)
             r["load"] = before
             res[t].append(r)
             say(f"- OMP_NUM_THREADS={t}, repeat {k + 1}: {r['ms']:.1f} ms/step "
@@ -272,7 +276,10 @@ def last_observable(out, column):
 
 def solver_args(spec):
     """'gmres_amg:5' -> solver.type gmres_amg, AMG hierarchy rebuilt every 5 steps;
-    'bicgstab_ilu0@1e-10' -> tolerance 1e-10 (to show how much the run depends on it)."""
+    'bicgstab_ilu0@1e-10' -> tolerance 1e-10 (to show how much the run depends on it);
+    'bicgstab_amg+zero' -> every solve from x = 0 instead of the last pressure
+    (solver.warm_start = false)."""
+    spec, zero, _ = spec.partition("+zero")
     spec, _, tol = spec.partition("@")
     kind, _, k = spec.partition(":")
     args = ["--set", f'solver.type="{kind}"']
@@ -280,6 +287,8 @@ def solver_args(spec):
         args += ["--set", f"solver.amg_setup_interval={int(k)}"]
     if tol:
         args += ["--set", f"solver.tolerance={float(tol)}"]
+    if zero:
+        args += ["--set", "solver.warm_start=false"]
     return args
 
 
@@ -311,7 +320,7 @@ def section_solvers(a):
         for dx in (float(x) for x in a.solver_dx.split(",")):
             ref = None
             for spec in specs:
-                tag = spec.replace(":", "_").replace("@", "_")
+                tag = spec.replace(":", "_").replace("@", "_").replace("+", "_")
                 out = os.path.join(a.out, f"solvers_{label[:3]}_{dx}_{tag}")
                 r = run(a.bin, case, out, ["--scheme", "isph2", "--set", f"resolution.dx={dx}",
                                            "--set", "output.interval=1000", "--set",
@@ -335,7 +344,12 @@ def section_solvers(a):
             its = [r["iterations"] for r in rs]
             say(f"- {spec}: step ~ N^{fit_exponent(ns, [r['ms'] for r in rs]):.2f}, solve ~ "
                 f"N^{fit_exponent(ns, [r['s_solve'] for r in rs]):.2f}, iterations ~ "
-                f"N^{fit_exponent(ns, its):.2f} (finest / coarsest {its[-1] / its[0]:.2f}x)")
+                f"N^{fit_exponent(ns, its):.2f} (finest / coarsest {its[-1] / its[0]:.2f}x), "
+                f"rest of the step ~ N^{fit_exponent(ns, [r['ms'] - r['s_solve'] for r in rs]):.2f}")
+            say("  - per phase, ms/step at each dx and exponent: " + "; ".join(
+                f"{p[2:]} " + "/".join(f"{r[p]:.2f}" for r in rs) +
+                f" N^{fit_exponent(ns, [max(r[p], 1e-6) for r in rs]):.2f}"
+                for p in PHASES if min(r[p] for r in rs) > 0.0))
         say()
     say(f"- load after: {load()}")
     say()
@@ -416,6 +430,9 @@ def main():
                    help="solver.type values of the solvers section; the first is the reference")
     p.add_argument("--solver-dx", default="0.02,0.01,0.005",
                    help="resolution.dx values of the solvers section")
+    p.add_argument("--threads-set", action="append", default=[], metavar="KEY=VALUE",
+                   help="--set for the threads section's runs (repeatable), e.g. "
+                   "solver.type='\"bicgstab_amg\"'")
     p.add_argument("--results", default=os.path.join(ROOT, "bench", "results", "perf.md"))
     a = p.parse_args()
     if not os.access(a.bin, os.X_OK):

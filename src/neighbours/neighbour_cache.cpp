@@ -1,7 +1,12 @@
 #include "neighbours/neighbour_cache.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace isph2 {
 
@@ -39,27 +44,60 @@ void NeighbourCache::find(std::span<const Vec2> points, double radius, const Per
     radius_ = radius;
     ++searches_;
   }
-  // Filtered with the search's own test, (r_j - r_i)^2 < radius^2, in candidate order.
-  const double radius2 = radius * radius;
-  const auto n = static_cast<std::ptrdiff_t>(points.size());
-  out.offsets.resize(points.size() + 1);
+  filter(points, radius * radius, out);
+}
+
+/// The candidates within radius (squared: the search's own test, (r_j - r_i)^2 < radius2), in
+/// candidate order, in one pass: each thread filters a block of rows into its own buffer,
+/// writing every candidate and advancing by the test's result (no branch to mispredict),
+/// then copies its buffer to its place in the list.
+void NeighbourCache::filter(std::span<const Vec2> points, double radius2, NeighbourList& out) {
+  const std::size_t n = points.size();
+  out.offsets.resize(n + 1);
   out.offsets[0] = 0;
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    std::size_t count = 0;
-    for (std::uint32_t j : candidates_.row(static_cast<std::size_t>(i)))
-      count += (points[j] - points[i]).squaredNorm() < radius2;
-    out.offsets[i + 1] = count;
-  }
-  for (std::ptrdiff_t i = 0; i < n; ++i)
-    out.offsets[i + 1] += out.offsets[i];
-  out.indices.resize(out.offsets[points.size()]);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    std::size_t k = out.offsets[i];
-    for (std::uint32_t j : candidates_.row(static_cast<std::size_t>(i)))
-      if ((points[j] - points[i]).squaredNorm() < radius2)
-        out.indices[k++] = j;
+  int threads = 1;
+#ifdef _OPENMP
+  threads = omp_get_max_threads();
+#endif
+  buffers_.resize(static_cast<std::size_t>(threads));
+  std::vector<std::size_t> base(static_cast<std::size_t>(threads) + 1, 0);
+  const auto block = [n, threads](int t) {
+    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+  };
+#pragma omp parallel num_threads(threads)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    std::vector<std::uint32_t>& buffer = buffers_[static_cast<std::size_t>(t)];
+    const std::size_t from = block(t), to = block(t + 1);
+    // At most every candidate of the block passes.
+    const std::size_t most = candidates_.offsets[to] - candidates_.offsets[from];
+    if (buffer.size() < most)
+      buffer.resize(most);
+    std::size_t used = 0;
+    for (std::size_t i = from; i < to; ++i) {
+      const Vec2 ri = points[i];
+      for (std::uint32_t j : candidates_.row(i)) {
+        buffer[used] = j;
+        used += (points[j] - ri).squaredNorm() < radius2;
+      }
+      out.offsets[i + 1] = used; // local count, made global below
+    }
+    base[static_cast<std::size_t>(t) + 1] = used;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int u = 0; u < threads; ++u)
+        base[static_cast<std::size_t>(u) + 1] += base[static_cast<std::size_t>(u)];
+      out.indices.resize(base[static_cast<std::size_t>(threads)]);
+    } // (implicit barrier)
+    const std::size_t offset = base[static_cast<std::size_t>(t)];
+    for (std::size_t i = from; i < to; ++i)
+      out.offsets[i + 1] += offset;
+    std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used),
+              out.indices.begin() + static_cast<std::ptrdiff_t>(offset));
   }
 }
 

@@ -28,11 +28,13 @@ public:
 
 private:
   bool stillValid(std::span<const Vec2> points, double radius) const;
+  void filter(std::span<const Vec2> points, double radius2, NeighbourList& out);
 
   double skin_;
   double radius_ = 0.0;
   NeighbourList candidates_;
   std::vector<Vec2> reference_;
+  std::vector<std::vector<std::uint32_t>> buffers_; ///< per thread, for filter()
   std::size_t searches_ = 0, requests_ = 0;
 };
 

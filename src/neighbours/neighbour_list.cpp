@@ -125,21 +125,30 @@ CellIndex buildCellIndex(std::span<const Vec2> points, double radius) {
   return index;
 }
 
-/// Appends the neighbours of particle i, sorted, to out.
+/// Appends the neighbours of particle i, sorted, to out[used...] and advances used. `out` is
+/// a buffer that only grows (its size is its capacity): every candidate is written and the
+/// write position advances by the test's result, so the distance test (about a third of the
+/// candidates pass, in no pattern) is not a branch to mispredict.
 void searchOne(std::span<const Vec2> points, const CellIndex& index, double radius2,
-               std::size_t i, std::vector<std::uint32_t>& out) {
+               std::size_t i, std::vector<std::uint32_t>& out, std::size_t& used) {
   const Vec2& ri = points[i];
   const std::int64_t cx = index.cellX(ri), cy = index.cellY(ri);
-  const std::size_t first = out.size();
+  const std::size_t first = used;
   for (std::int64_t dx = -1; dx <= 1; ++dx) {
     const auto [begin, end] = index.range(index.key(cx + dx, cy - 1), index.key(cx + dx, cy + 1));
+    if (out.size() < used + (end - begin))
+      out.resize(2 * (used + (end - begin)));
+    std::uint32_t* slot = out.data() + used;
+    std::size_t count = 0;
     for (std::size_t k = begin; k < end; ++k) {
       const std::uint32_t j = index.sorted_points[k];
-      if (j != i && (index.sorted_positions[k] - ri).squaredNorm() < radius2)
-        out.push_back(j);
+      slot[count] = j;
+      count += (j != i) & ((index.sorted_positions[k] - ri).squaredNorm() < radius2);
     }
+    used += count;
   }
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first),
+            out.begin() + static_cast<std::ptrdiff_t>(used));
 }
 
 } // namespace
@@ -158,7 +167,7 @@ NeighbourList searchRows(std::span<const Vec2> points, std::size_t rows, double 
   const double radius2 = radius * radius;
 
   // Each thread searches a contiguous block of particles into its own buffer; the buffers
-  // are then concatenated in order, so no thread writes another's output.
+  // are then copied in order, each by its own thread, so no thread writes another's output.
   int threads = 1;
 #ifdef _OPENMP
   threads = omp_get_max_threads();
@@ -167,6 +176,7 @@ NeighbourList searchRows(std::span<const Vec2> points, std::size_t rows, double 
     return rows * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
   };
   std::vector<std::vector<std::uint32_t>> buffers(static_cast<std::size_t>(threads));
+  std::vector<std::size_t> base(static_cast<std::size_t>(threads) + 1, 0);
 #pragma omp parallel num_threads(threads)
   {
     int t = 0;
@@ -174,28 +184,34 @@ NeighbourList searchRows(std::span<const Vec2> points, std::size_t rows, double 
     t = omp_get_thread_num();
 #endif
     auto& buffer = buffers[static_cast<std::size_t>(t)];
-    buffer.reserve((block(t + 1) - block(t)) * 24);
+    buffer.resize((block(t + 1) - block(t)) * 24);
+    std::size_t used = 0;
     for (std::size_t i = block(t); i < block(t + 1); ++i) {
-      const std::size_t first = buffer.size();
-      searchOne(points, index, radius2, i, buffer);
+      const std::size_t first = used;
+      searchOne(points, index, radius2, i, buffer, used);
       if (!image_of.empty()) {
-        for (std::size_t k = first; k < buffer.size(); ++k)
+        for (std::size_t k = first; k < used; ++k)
           if (buffer[k] >= rows)
             buffer[k] = image_of[buffer[k] - rows];
-        std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(first), buffer.end());
+        std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(first),
+                  buffer.begin() + static_cast<std::ptrdiff_t>(used));
       }
-      list.offsets[i + 1] = buffer.size(); // local count, made global below
+      list.offsets[i + 1] = used; // local count, made global below
     }
-  }
-  std::size_t base = 0;
-  for (int t = 0; t < threads; ++t) {
+    base[static_cast<std::size_t>(t) + 1] = used;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int u = 0; u < threads; ++u)
+        base[static_cast<std::size_t>(u) + 1] += base[static_cast<std::size_t>(u)];
+      list.indices.resize(base[static_cast<std::size_t>(threads)]);
+    } // (implicit barrier)
+    const std::size_t offset = base[static_cast<std::size_t>(t)];
     for (std::size_t i = block(t); i < block(t + 1); ++i)
-      list.offsets[i + 1] += base;
-    base += buffers[static_cast<std::size_t>(t)].size();
+      list.offsets[i + 1] += offset;
+    std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used),
+              list.indices.begin() + static_cast<std::ptrdiff_t>(offset));
   }
-  list.indices.reserve(base);
-  for (auto& buffer : buffers)
-    list.indices.insert(list.indices.end(), buffer.begin(), buffer.end());
   return list;
 }
 

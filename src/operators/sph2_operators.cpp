@@ -2,7 +2,6 @@
 
 #include "operators/basic_operators.hpp"
 
-#include <Eigen/LU>
 
 #include <cmath>
 #include <stdexcept>
@@ -42,6 +41,38 @@ Eigen::Matrix3d momentMatrix3(const Geometry& g, const Sph2Geometry& s, std::siz
   return M;
 }
 
+/// M^-1 by cofactors into `inverse`; returns the reciprocal condition number in the L1 norm,
+/// 1 / (|M|_1 |M^-1|_1), exactly (0 for a singular or non-finite M). Eigen's PartialPivLU
+/// with its rcond() estimate and inverse() (a generic triangular solve against the identity)
+/// cost 8 % of a dam-break step (perf, docs/performance.md); this is a few dozen flops. The
+/// estimate is a lower bound of |M^-1|_1, so the exact value can only be smaller: a particle
+/// falls back no later than before.
+double inverse3(const Eigen::Matrix3d& M, Eigen::Matrix3d& inverse) {
+  if (!M.allFinite())
+    return 0.0;
+  // Cofactors of the first column give the determinant; the adjugate is their transpose.
+  const double c00 = M(1, 1) * M(2, 2) - M(1, 2) * M(2, 1);
+  const double c10 = M(0, 2) * M(2, 1) - M(0, 1) * M(2, 2);
+  const double c20 = M(0, 1) * M(1, 2) - M(0, 2) * M(1, 1);
+  const double det = M(0, 0) * c00 + M(1, 0) * c10 + M(2, 0) * c20;
+  if (!(det != 0.0) || !std::isfinite(det))
+    return 0.0;
+  const double r = 1.0 / det;
+  inverse(0, 0) = c00 * r;
+  inverse(0, 1) = c10 * r;
+  inverse(0, 2) = c20 * r;
+  inverse(1, 0) = (M(1, 2) * M(2, 0) - M(1, 0) * M(2, 2)) * r;
+  inverse(1, 1) = (M(0, 0) * M(2, 2) - M(0, 2) * M(2, 0)) * r;
+  inverse(1, 2) = (M(0, 2) * M(1, 0) - M(0, 0) * M(1, 2)) * r;
+  inverse(2, 0) = (M(1, 0) * M(2, 1) - M(1, 1) * M(2, 0)) * r;
+  inverse(2, 1) = (M(0, 1) * M(2, 0) - M(0, 0) * M(2, 1)) * r;
+  inverse(2, 2) = (M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0)) * r;
+  const double norm = M.cwiseAbs().colwise().sum().maxCoeff();
+  const double inverse_norm = inverse.cwiseAbs().colwise().sum().maxCoeff();
+  const double rcond = 1.0 / (norm * inverse_norm);
+  return std::isfinite(rcond) ? rcond : 0.0;
+}
+
 } // namespace
 
 Sph2Geometry buildSph2Geometry(const Geometry& g, const Sph2Settings& settings) {
@@ -72,10 +103,10 @@ void rebuildSph2Geometry(Sph2Geometry& s, const Geometry& g, const Sph2Settings&
     }
     s.G[i] = G;
     const Eigen::Matrix3d M = momentMatrix3(g, s, static_cast<std::size_t>(i));
-    const Eigen::PartialPivLU<Eigen::Matrix3d> lu(M);
-    const double rcond = M.allFinite() ? lu.rcond() : 0.0;
+    Eigen::Matrix3d inverse;
+    const double rcond = inverse3(M, inverse);
     const bool singular = !(rcond >= settings.min_M_rcond) || rcond == 0.0;
-    s.M_inv[i] = singular ? Eigen::Matrix3d::Zero() : Eigen::Matrix3d(lu.inverse());
+    s.M_inv[i] = singular ? Eigen::Matrix3d::Zero() : inverse;
     s.fallback[i] = singular ? 1 : 0;
     fallbacks += singular ? 1 : 0;
   }

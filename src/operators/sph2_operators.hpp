@@ -20,7 +20,8 @@ namespace isph2 {
 ///   Hessian -> isotropic, phi_xx = phi_yy = Morris Laplacian / 2, phi_xy = 0;
 ///   SPH(2) gradient -> corrected gradient.
 struct Sph2Settings {
-  /// Fallback when the reciprocal condition number (L1 estimate) of M_i is below this.
+  /// Fallback when the reciprocal condition number of M_i in the L1 norm,
+  /// 1 / (|M_i|_1 |M_i^-1|_1), is below this.
   double min_M_rcond = 1e-6;
   double eta2_factor = 0.01;
   /// A PPE stencil row whose diagonal sum_j c_ij is below this fraction of sum_j |c_ij|
