@@ -1,6 +1,8 @@
 #include "neighbours/neighbour_cache.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -10,26 +12,40 @@
 
 namespace isph2 {
 
-NeighbourCache::NeighbourCache(double skin) : skin_(skin) {
+NeighbourCache::NeighbourCache(double skin) : max_skin_(skin), skin_(skin) {
   if (!(skin > 0.0 && skin < 10.0))
     throw std::invalid_argument("neighbour cache: skin " + std::to_string(skin) +
                                 " must be in (0, 10)");
 }
 
-/// A pair closer than radius now was closer than radius + 2 d_max at the reference
-/// positions; d_max < 0.49 skin radius keeps that strictly inside the candidates' radius.
-bool NeighbourCache::stillValid(std::span<const Vec2> points, double radius) const {
+/// The largest move of a point since the search, as a fraction of the radius; infinite when
+/// the candidates are for another radius or point count, or a point is not finite (the
+/// search then reports it).
+double NeighbourCache::largestMove(std::span<const Vec2> points, double radius) const {
+  constexpr double never = std::numeric_limits<double>::infinity();
   if (radius != radius_ || points.size() != reference_.size())
-    return false;
-  const double limit = 0.49 * skin_ * radius, limit2 = limit * limit;
+    return never;
+  double largest2 = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec2 d = points[i] - reference_[i];
-    if (!(d.squaredNorm() < limit2)) // also false for a non-finite point: search reports it
-      return false;
+    const double d2 = (points[i] - reference_[i]).squaredNorm();
+    if (!(d2 <= largest2)) // also true for NaN
+      largest2 = std::isfinite(d2) ? d2 : never;
   }
-  return true;
+  return std::sqrt(largest2) / radius;
 }
 
+/// A pair closer than radius now was closer than radius + 2 d_max at the reference
+/// positions; d_max < 0.49 skin radius keeps that strictly inside the candidates' radius.
+///
+/// The skin of a new search follows the flow. Where a search serves many requests (a slow
+/// flow) it stays at the largest skin. Where the flow outgrows any skin between two
+/// requests (the advection of a fast flow: at the dam break's surge a particle moves 0.2-0.6
+/// of the support per step, so every step searches), a large skin only makes that search
+/// and every filter dearer (candidates grow as (1 + skin)^2); what it can still save is the
+/// search of the next, shorter hop (r* to the next step's r^n: the pressure correction and
+/// the shift). So the new skin covers twice the largest move the old candidates served (or,
+/// when they served none, the move that outgrew them), within [0.05, largest skin]. The
+/// lists are the exact ones whatever the skin: results do not change by a bit.
 void NeighbourCache::find(std::span<const Vec2> points, double radius, const Periodicity& periodic,
                           NeighbourList& out) {
   ++requests_;
@@ -38,10 +54,22 @@ void NeighbourCache::find(std::span<const Vec2> points, double radius, const Per
     out = findNeighbours(points, radius, periodic);
     return;
   }
-  if (!stillValid(points, radius)) {
+  const double moved = largestMove(points, radius);
+  if (moved < 0.49 * skin_) {
+    served_move_ = std::max(served_move_, moved);
+    ++served_;
+  } else {
+    if (std::isfinite(moved)) {
+      const double cover = served_ > 0 ? served_move_ : moved;
+      skin_ = std::clamp(2.0 * cover / 0.49, std::min(min_skin, max_skin_), max_skin_);
+    } else {
+      skin_ = max_skin_; // a new radius or particle count: nothing known of the flow
+    }
     candidates_ = findNeighbours(points, radius * (1.0 + skin_));
     reference_.assign(points.begin(), points.end());
     radius_ = radius;
+    served_ = 0;
+    served_move_ = 0.0;
     ++searches_;
   }
   filter(points, radius * radius, out);

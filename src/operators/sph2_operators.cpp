@@ -2,6 +2,7 @@
 
 #include "operators/basic_operators.hpp"
 
+#include <Eigen/LU>
 
 #include <cmath>
 #include <stdexcept>
@@ -29,44 +30,69 @@ double morrisWeight(const Geometry& g, std::size_t k, double eta2) {
          (g.r_ij[k].squaredNorm() + eta2);
 }
 
-/// M_i = sum_j V_j F_ij q_ij p_ij^T with p_ij = q_ij - G_i^T r_ij.
+/// M_i = sum_j V_j F_ij q_ij p_ij^T with p_ij = q_ij - G_i^T r_ij, in scalars: Eigen's
+/// 3x3 outer-product update went through a stack temporary whose 16-byte reloads straddle
+/// two 8-byte stores (store forwarding fails; perf put 63 % of rebuildSph2Geometry's samples
+/// on the two adds after those reloads). The same products and sums in the same order: the
+/// same bits as M += (V_j F_ij) q p^T.
 Eigen::Matrix3d momentMatrix3(const Geometry& g, const Sph2Geometry& s, std::size_t i) {
   const auto& nl = g.neighbours;
-  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  const Matrix23& G = s.G[i];
+  double m[3][3] = {};
   for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-    const Eigen::Vector3d q = quadraticMonomials(g.r_ij[k]);
-    const Eigen::Vector3d p = q - s.G[i].transpose() * g.r_ij[k];
-    M += (g.volume[nl.indices[k]] * s.F_ij[k]) * q * p.transpose();
+    const double x = g.r_ij[k].x(), y = g.r_ij[k].y();
+    const double q[3] = {x * x, y * y, x * y};
+    const double p[3] = {q[0] - (G(0, 0) * x + G(1, 0) * y), q[1] - (G(0, 1) * x + G(1, 1) * y),
+                         q[2] - (G(0, 2) * x + G(1, 2) * y)};
+    const double weight = g.volume[nl.indices[k]] * s.F_ij[k];
+    const double t[3] = {weight * q[0], weight * q[1], weight * q[2]};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        m[a][b] += t[a] * p[b];
   }
+  Eigen::Matrix3d M;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      M(a, b) = m[a][b];
   return M;
 }
 
-/// M^-1 by cofactors into `inverse`; returns the reciprocal condition number in the L1 norm,
-/// 1 / (|M|_1 |M^-1|_1), exactly (0 for a singular or non-finite M). Eigen's PartialPivLU
-/// with its rcond() estimate and inverse() (a generic triangular solve against the identity)
-/// cost 8 % of a dam-break step (perf, docs/performance.md); this is a few dozen flops. The
-/// estimate is a lower bound of |M^-1|_1, so the exact value can only be smaller: a particle
-/// falls back no later than before.
+/// G_i = sum_j V_j grad~ w_ij q_ij^T and the weights F_ij of row i, in scalars (as
+/// momentMatrix3, the same bits as G += (V_j grad~ w_ij) q_ij^T).
+Matrix23 quadraticGradientMoments(const Geometry& g, Sph2Geometry& s, std::size_t i) {
+  const auto& nl = g.neighbours;
+  double G[2][3] = {};
+  for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+    const double x = g.r_ij[k].x(), y = g.r_ij[k].y();
+    const Vec2& gw = g.grad_w_corrected[k];
+    const double r2 = x * x + y * y;
+    // Coincident points carry no direction: they take no part in the second derivative.
+    s.F_ij[k] = r2 > 0.0 ? (x * gw.x() + y * gw.y()) / (r2 * r2) : 0.0;
+    const double volume = g.volume[nl.indices[k]];
+    const double t[2] = {volume * gw.x(), volume * gw.y()};
+    const double q[3] = {x * x, y * y, x * y};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 3; ++b)
+        G[a][b] += t[a] * q[b];
+  }
+  Matrix23 out;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 3; ++b)
+      out(a, b) = G[a][b];
+  return out;
+}
+
+/// M^-1 (by Eigen's partial-pivoting LU, as before: the same bits) into `inverse`; returns
+/// the reciprocal condition number in the L1 norm, 1 / (|M|_1 |M^-1|_1), exactly from that
+/// inverse (0 for a singular or non-finite M). Eigen's rcond() estimates |M^-1|_1 by
+/// further solves with the factors: 5.5 % of a dam-break step in perf, for a value that the
+/// inverse already gives. The estimate is a lower bound of |M^-1|_1, so the exact rcond
+/// can only be smaller: a particle falls back no later than before.
 double inverse3(const Eigen::Matrix3d& M, Eigen::Matrix3d& inverse) {
   if (!M.allFinite())
     return 0.0;
-  // Cofactors of the first column give the determinant; the adjugate is their transpose.
-  const double c00 = M(1, 1) * M(2, 2) - M(1, 2) * M(2, 1);
-  const double c10 = M(0, 2) * M(2, 1) - M(0, 1) * M(2, 2);
-  const double c20 = M(0, 1) * M(1, 2) - M(0, 2) * M(1, 1);
-  const double det = M(0, 0) * c00 + M(1, 0) * c10 + M(2, 0) * c20;
-  if (!(det != 0.0) || !std::isfinite(det))
-    return 0.0;
-  const double r = 1.0 / det;
-  inverse(0, 0) = c00 * r;
-  inverse(0, 1) = c10 * r;
-  inverse(0, 2) = c20 * r;
-  inverse(1, 0) = (M(1, 2) * M(2, 0) - M(1, 0) * M(2, 2)) * r;
-  inverse(1, 1) = (M(0, 0) * M(2, 2) - M(0, 2) * M(2, 0)) * r;
-  inverse(1, 2) = (M(0, 2) * M(1, 0) - M(0, 0) * M(1, 2)) * r;
-  inverse(2, 0) = (M(1, 0) * M(2, 1) - M(1, 1) * M(2, 0)) * r;
-  inverse(2, 1) = (M(0, 1) * M(2, 0) - M(0, 0) * M(2, 1)) * r;
-  inverse(2, 2) = (M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0)) * r;
+  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(M);
+  inverse = lu.inverse();
   const double norm = M.cwiseAbs().colwise().sum().maxCoeff();
   const double inverse_norm = inverse.cwiseAbs().colwise().sum().maxCoeff();
   const double rcond = 1.0 / (norm * inverse_norm);
@@ -89,19 +115,10 @@ void rebuildSph2Geometry(Sph2Geometry& s, const Geometry& g, const Sph2Settings&
   s.G.resize(n);
   s.M_inv.resize(n);
   s.fallback.resize(n);
-  const auto& nl = g.neighbours;
   std::size_t fallbacks = 0;
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-    Matrix23 G = Matrix23::Zero();
-    for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-      const double r2 = g.r_ij[k].squaredNorm();
-      // Coincident points carry no direction: they take no part in the second derivative.
-      s.F_ij[k] = r2 > 0.0 ? g.r_ij[k].dot(g.grad_w_corrected[k]) / (r2 * r2) : 0.0;
-      G += g.volume[nl.indices[k]] * g.grad_w_corrected[k] *
-           quadraticMonomials(g.r_ij[k]).transpose();
-    }
-    s.G[i] = G;
+    s.G[i] = quadraticGradientMoments(g, s, static_cast<std::size_t>(i));
     const Eigen::Matrix3d M = momentMatrix3(g, s, static_cast<std::size_t>(i));
     Eigen::Matrix3d inverse;
     const double rcond = inverse3(M, inverse);

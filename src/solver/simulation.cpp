@@ -430,6 +430,7 @@ struct Simulation::Impl {
     const SolveReport report = solver->solve(b, x); // the factorisation of the first solve
     solver->setTolerance(tolerance);
     diag.ppe_iterations += report.iterations;
+    diag.ppe_retries += report.retries;
     diag.ppe_converged = diag.ppe_converged && report.converged;
     failUnlessConverged(report, " (" + name(def.scheme.ppe.projection) +
                                     " projection's further solve)");

@@ -68,3 +68,35 @@ TEST_CASE("neighbour cache reports a non-finite point like the search", "[neighb
   CHECK_THROWS_AS(cache.find(points, 0.026, Periodicity{}, out), std::invalid_argument);
   CHECK_THROWS_AS(NeighbourCache(0.0), std::invalid_argument);
 }
+
+TEST_CASE("neighbour cache shrinks its skin where the flow outgrows it every other request",
+          "[neighbours]") {
+  const double dx = 0.01, radius = 2.6 * dx;
+  std::vector<Vec2> points = lattice(40, 30, dx);
+  std::mt19937 rng(5);
+  // As the requests of a fast flow's steps: a long hop (advection, 0.3 radius, beyond any
+  // skin) then a short one (0.02 radius) back.
+  std::uniform_real_distribution<double> jitter(-0.002 * radius, 0.002 * radius);
+  NeighbourCache cache(0.3);
+  for (int step = 0; step < 10; ++step) {
+    for (auto& p : points)
+      p += Vec2(0.3 * radius + jitter(rng), jitter(rng));
+    requireSameAsSearch(cache, points, radius);
+    for (auto& p : points)
+      p += Vec2(-0.02 * radius + jitter(rng), jitter(rng));
+    requireSameAsSearch(cache, points, radius);
+  }
+  // Every long hop searches; the short ones are served, with a skin for them alone:
+  // twice their move (about 0.022 radius) over 0.49, not the largest 0.3.
+  CHECK(cache.searches() == 10);
+  CHECK(cache.skin() < 0.15);
+  CHECK(cache.skin() >= NeighbourCache::min_skin);
+  // A slow flow afterwards: the skin grows back to the largest, and serves several requests.
+  for (int step = 0; step < 40; ++step) {
+    for (auto& p : points)
+      p += Vec2(0.01 * radius + jitter(rng), jitter(rng));
+    requireSameAsSearch(cache, points, radius);
+  }
+  CHECK(cache.skin() == 0.3);
+  CHECK(cache.searches() <= 10 + 4);
+}
