@@ -4,7 +4,8 @@ cost growth with particle count, two-thread speed-up, I-SPH(2) against conventio
 the 5 mm dam break to t = 3 s, and memory per particle.
 
     /usr/bin/python3 bench/perf.py [--bin build/bin/isph2] [--out out/perf]
-        [--only profile,output,scaling,threads,memory,solvers] [--steps 200] [--square-steps 100]
+        [--only profile,output,scaling,threads,memory,solvers,dam3s] [--steps 200]
+        [--square-steps 100] [--dam-variants ilu_fixed,amg_fixed,ilu_adaptive,amg_adaptive]
         [--solvers bicgstab_ilu0,bicgstab_ilu0@1e-10,bicgstab_amg:1,bicgstab_amg,gmres_amg]
         [--solver-dx 0.02,0.01,0.005] [--threads-set KEY=VALUE ...]
         [--repeats 2] [--compare OLD_BIN [--compare-steps 100]]
@@ -268,6 +269,45 @@ def section_memory(a):
     say()
 
 
+DAM_VARIANTS = {  # the 5 mm dam break to t = 3 s: the case as shipped and issue 16's options
+    "ilu_fixed": [],
+    "amg_fixed": ["--set", 'solver.type="bicgstab_amg"'],
+    "ilu_adaptive": ["--set", 'time.dt="adaptive"'],
+    "amg_adaptive": ["--set", 'solver.type="bicgstab_amg"', "--set", 'time.dt="adaptive"'],
+}
+
+
+def section_dam3s(a):
+    """Issue 16: the paper's 5 mm dam break to t = 3 s on 2 threads, whole runs with their
+    outputs (61 frames, checkpoints), one variant after the other."""
+    names = a.dam_variants.split(",")
+    for name in names:
+        if name not in DAM_VARIANTS:
+            sys.exit(f"perf: --dam-variants: unknown variant {name!r} (known: "
+                     f"{', '.join(DAM_VARIANTS)})")
+    say(f"## The 5 mm dam break to t = 3 s, OMP_NUM_THREADS=2 ({load()})")
+    say()
+    say("Whole runs of `cases/dam_break.toml` with its outputs, one after the other; CPU "
+        "seconds of the run beside the wall seconds (CPU below 2x wall: the second core was "
+        "not there to be had). Issue 16's target: 90 s wall.")
+    say()
+    say("| variant | steps | wall s | CPU s | load before | ms/step | PPE iterations | "
+        "neighbours / geometry / solve / assembly % | KE at t = 3 s |")
+    say("|---|---|---|---|---|---|---|---|---|")
+    for name in names:
+        before = os.getloadavg()[0]
+        r = run(a.bin, DAM, os.path.join(a.out, f"dam3s_{name}"),
+                ["--scheme", "isph2", *DAM_VARIANTS[name]], threads=2)
+        shares = " / ".join(f"{100 * r[p] / r['ms']:.1f}" for p in
+                            ("s_neighbours", "s_geometry", "s_solve", "s_assemble"))
+        say(f"| {name} | {r['steps']} | {r['wall']:.1f} | {r['cpu']:.1f} | {before:.2f} | "
+            f"{r['ms']:.2f} | {r['iterations']:.2f} | {shares} | "
+            f"{float(r['rows'][-1]['kinetic_energy']):.5f} |")
+    say()
+    say(f"- load after: {load()}")
+    say()
+
+
 def last_observable(out, column):
     with open(os.path.join(out, "observables.csv")) as f:
         rows = list(csv.DictReader(f))
@@ -430,6 +470,8 @@ def main():
                    help="solver.type values of the solvers section; the first is the reference")
     p.add_argument("--solver-dx", default="0.02,0.01,0.005",
                    help="resolution.dx values of the solvers section")
+    p.add_argument("--dam-variants", default="ilu_fixed,amg_fixed,ilu_adaptive,amg_adaptive",
+                   help="variants of the dam3s section (" + ", ".join(DAM_VARIANTS) + ")")
     p.add_argument("--threads-set", action="append", default=[], metavar="KEY=VALUE",
                    help="--set for the threads section's runs (repeatable), e.g. "
                    "solver.type='\"bicgstab_amg\"'")
@@ -457,6 +499,8 @@ def main():
         section_memory(a)
     if "solvers" in only:
         section_solvers(a)
+    if "dam3s" in only:
+        section_dam3s(a)
     if a.compare:
         section_compare(a)
     os.makedirs(os.path.dirname(a.results), exist_ok=True)
