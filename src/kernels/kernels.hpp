@@ -4,6 +4,9 @@
 #pragma once
 
 #include <numbers>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <string>
 #include <string_view>
 #include <variant>
@@ -32,6 +35,26 @@ public:
     const double a = 1.0 - 0.5 * q;
     return alpha_ * (-5.0 * q * a * a * a) / h_;
   }
+#if defined(__SSE2__)
+  /// w and dw/dr of two distances at once (SSE2, x86-64's baseline): the operations of w()
+  /// and dwdr() in their order, two lanes of a packed division rounding as two scalar ones,
+  /// so the same bits (tests/core/test_kernels.cpp checks it; a build that contracts
+  /// multiply-adds differently in the two could break that and the test says so). Geometry
+  /// evaluates every pair with it: one pair at a time the three dependent divisions per pair
+  /// left the loop waiting on the divider.
+  void wAndSlope2(__m128d r, __m128d& w, __m128d& dwdr) const {
+    const __m128d one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0);
+    const __m128d q = _mm_div_pd(r, _mm_set1_pd(h_));
+    const __m128d inside = _mm_cmpnge_pd(q, two); // !(q >= 2), true for NaN as the scalar
+    const __m128d a = _mm_sub_pd(one, _mm_mul_pd(_mm_set1_pd(0.5), q));
+    const __m128d a2 = _mm_mul_pd(a, a);
+    const __m128d alpha = _mm_set1_pd(alpha_);
+    w = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(alpha, a2), a2), _mm_add_pd(_mm_mul_pd(two, q), one));
+    w = _mm_and_pd(inside, w);
+    const __m128d s = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_set1_pd(-5.0), q), a), a), a);
+    dwdr = _mm_and_pd(inside, _mm_div_pd(_mm_mul_pd(alpha, s), _mm_set1_pd(h_)));
+  }
+#endif
 
 private:
   double h_;

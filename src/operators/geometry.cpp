@@ -4,6 +4,10 @@
 #include <stdexcept>
 #include <string>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace isph2 {
 
 void GeometrySettings::validate() const {
@@ -36,21 +40,67 @@ void checkInputs(std::span<const Vec2> positions, std::span<const double> volume
                                   std::to_string(volume[i]) + " (must be positive and finite)");
 }
 
-/// Per-pair kernel values and gradients; the kernel type is fixed for the whole loop.
+/// w, grad w of pairs [from, to) from their r_ij, one pair at a time.
+template <class K>
+void kernelOfPairs(const K& kernel, Geometry& g, std::size_t from, std::size_t to) {
+  for (std::size_t k = from; k < to; ++k) {
+    const Vec2& rij = g.r_ij[k];
+    const double r = rij.norm();
+    g.w_ij[k] = kernel.w(r);
+    // Coincident points: the direction is undefined and the kernel slope is zero there.
+    g.grad_w[k] = r > 0.0 ? Vec2(-kernel.dwdr(r) / r * rij) : Vec2::Zero();
+  }
+}
+
+#if defined(__SSE2__)
+/// The same for the Wendland C2 kernel, two pairs at a time (WendlandC2::wAndSlope2): the
+/// same bits as kernelOfPairs.
+void kernelOfPairs(const WendlandC2& kernel, Geometry& g, std::size_t from, std::size_t to) {
+  const double* rij = g.r_ij.data()->data(); // x0 y0 x1 y1 ...
+  double* grad = g.grad_w.data()->data();
+  const __m128d zero = _mm_setzero_pd(), sign = _mm_set1_pd(-0.0);
+  std::size_t k = from;
+  for (; k + 1 < to; k += 2) {
+    const __m128d p0 = _mm_loadu_pd(rij + 2 * k), p1 = _mm_loadu_pd(rij + 2 * k + 2);
+    const __m128d x = _mm_unpacklo_pd(p0, p1), y = _mm_unpackhi_pd(p0, p1);
+    const __m128d r = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)));
+    __m128d w, dwdr;
+    kernel.wAndSlope2(r, w, dwdr);
+    _mm_storeu_pd(g.w_ij.data() + k, w);
+    const __m128d slope = _mm_div_pd(_mm_xor_pd(dwdr, sign), r); // -dwdr / r
+    const __m128d apart = _mm_cmpgt_pd(r, zero);
+    const __m128d gx = _mm_and_pd(apart, _mm_mul_pd(slope, x));
+    const __m128d gy = _mm_and_pd(apart, _mm_mul_pd(slope, y));
+    _mm_storeu_pd(grad + 2 * k, _mm_unpacklo_pd(gx, gy));
+    _mm_storeu_pd(grad + 2 * k + 2, _mm_unpackhi_pd(gx, gy));
+  }
+  kernelOfPairs<WendlandC2>(kernel, g, k, to);
+}
+#endif
+
+/// Per-pair kernel values and gradients; the kernel type is fixed for the whole loop. The
+/// pair vectors row by row (a gather of positions), then the kernel over the pairs as one
+/// flat range, which the Wendland C2 kernel evaluates two pairs at a time.
 template <class K>
 void computePairs(std::span<const Vec2> positions, const K& kernel, Geometry& g) {
   const auto n = static_cast<std::ptrdiff_t>(g.particleCount());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const auto& nl = g.neighbours;
-    for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-      const Vec2 rij = g.periodic.minimumImage(positions[nl.indices[k]] - positions[i]);
-      const double r = rij.norm();
-      g.r_ij[k] = rij;
-      g.w_ij[k] = kernel.w(r);
-      // Coincident points: the direction is undefined and the kernel slope is zero there.
-      g.grad_w[k] = r > 0.0 ? Vec2(-kernel.dwdr(r) / r * rij) : Vec2::Zero();
+  const std::size_t pairs = g.neighbours.pairCount();
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const auto& nl = g.neighbours;
+      for (std::size_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
+        g.r_ij[k] = g.periodic.minimumImage(positions[nl.indices[k]] - positions[i]);
     }
+    // (the implicit barrier: every r_ij is written)
+    int threads = 1, t = 0;
+#ifdef _OPENMP
+    threads = omp_get_num_threads();
+    t = omp_get_thread_num();
+#endif
+    kernelOfPairs(kernel, g, pairs * static_cast<std::size_t>(t) / threads,
+                  pairs * static_cast<std::size_t>(t + 1) / threads);
   }
 }
 

@@ -116,3 +116,31 @@ TEST_CASE("unknown kernels and bad smoothing lengths are rejected with their val
   CHECK_THROWS_WITH(makeKernel("wendland_c2", 0.0), Catch::Contains("smoothing length"));
   CHECK_THROWS(makeKernel("wendland_c2", std::nan("")));
 }
+
+#if defined(__SSE2__)
+TEST_CASE("the Wendland C2 kernel two distances at a time gives the scalar w and dw/dr bit "
+          "for bit",
+          "[kernels]") {
+  const WendlandC2 kernel(0.013);
+  std::vector<double> r = {0.0, 1e-300, 0.026, 0.0260000001, 0.03, 1.0};
+  for (int k = 1; k < 2000; ++k) // the support and a little beyond, irregularly
+    r.push_back(0.0275 * k / 2000.0 + 1e-7 * std::sin(k));
+  if (r.size() % 2)
+    r.push_back(0.001);
+  for (std::size_t k = 0; k < r.size(); k += 2) {
+    __m128d w, dwdr;
+    kernel.wAndSlope2(_mm_set_pd(r[k + 1], r[k]), w, dwdr);
+    double wv[2], dv[2];
+    _mm_storeu_pd(wv, w);
+    _mm_storeu_pd(dv, dwdr);
+    for (int lane = 0; lane < 2; ++lane) {
+      INFO("r = " << r[k + lane]);
+      // Compared as bits: -0.0 == 0.0 would hide a sign.
+      CHECK(std::signbit(wv[lane]) == std::signbit(kernel.w(r[k + lane])));
+      CHECK(wv[lane] == kernel.w(r[k + lane]));
+      CHECK(std::signbit(dv[lane]) == std::signbit(kernel.dwdr(r[k + lane])));
+      CHECK(dv[lane] == kernel.dwdr(r[k + lane]));
+    }
+  }
+}
+#endif

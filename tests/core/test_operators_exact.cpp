@@ -167,3 +167,35 @@ TEST_CASE("the moment matrix is close to the identity inside an ordered lattice"
     CHECK(s.geometry.lambda_min[i] <= std::sqrt(s.geometry.det_L[i]) + 1e-12);
   }
 }
+
+TEST_CASE("geometry's pair values are the kernel's, bit for bit, for every kernel", "[operators]") {
+  // A disordered cloud with two coincident points (r = 0: no gradient): the packed Wendland
+  // C2 path (geometry.cpp) must agree with w() and dwdr() exactly, its sign bits included.
+  std::vector<Vec2> points;
+  for (int i = 0; i < 15; ++i)
+    for (int j = 0; j < 13; ++j)
+      points.emplace_back(0.01 * i + 0.003 * std::sin(7.0 * i + j),
+                          0.01 * j + 0.003 * std::cos(3.0 * j - i));
+  points.push_back(points[40]);
+  const std::vector<double> volume(points.size(), 1e-4);
+  for (const char* name : {"wendland_c2", "cubic_spline", "quintic_spline"}) {
+    INFO(name);
+    const Kernel kernel = makeKernel(name, 0.013);
+    const Geometry g = buildGeometry(points, volume, kernel);
+    std::size_t mismatches = 0, coincident = 0;
+    std::visit(
+        [&](const auto& k) {
+          for (std::size_t p = 0; p < g.neighbours.pairCount(); ++p) {
+            const double r = g.r_ij[p].norm();
+            const Vec2 grad = r > 0.0 ? Vec2(-k.dwdr(r) / r * g.r_ij[p]) : Vec2::Zero();
+            coincident += r == 0.0;
+            mismatches += g.w_ij[p] != k.w(r) || g.grad_w[p] != grad ||
+                          std::signbit(g.grad_w[p].x()) != std::signbit(grad.x()) ||
+                          std::signbit(g.grad_w[p].y()) != std::signbit(grad.y());
+          }
+        },
+        kernel);
+    CHECK(coincident == 2);
+    CHECK(mismatches == 0);
+  }
+}
