@@ -45,7 +45,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"scheme", {"preset", "ppe_laplacian", "divergence", "near_surface_det", "alpha", "composite_penalty", "projection",
                   "pressure_gradient", "gradient_kernel", "viscous_laplacian", "xsph",
                   "min_L_condition", "min_M_rcond", "min_stencil_dominance", "eta2_factor",
-                  "wall_approach_pressure", "wall_extrapolation", "wall_guard_gap",
+                  "wall_approach_pressure", "wall_extrapolation", "wall_extrapolation_bound", "wall_guard_gap",
                   "clamp_negative_pressure", "surface_jump_factor",
                   "surface_jump_min", "surface", "shifting", "noise_damping",
                   "noise_damping_form"}},
@@ -366,6 +366,7 @@ void readScheme(const Reader& r, const table& root, CaseDefinition& d) {
   r.readEnum(*s, "scheme", "projection", c.ppe.projection, parseProjectionForm);
   r.read(*s, "scheme", "wall_approach_pressure", c.ppe.wall_approach_pressure);
   r.readEnum(*s, "scheme", "wall_extrapolation", c.ppe.wall_extrapolation, parseWallExtrapolation);
+  r.read(*s, "scheme", "wall_extrapolation_bound", c.ppe.wall_extrapolation_bound);
   r.read(*s, "scheme", "wall_guard_gap", c.ppe.wall_guard_gap);
   r.read(*s, "scheme", "clamp_negative_pressure", c.ppe.clamp_negative_pressure);
   r.readEnum(*s, "scheme", "pressure_gradient", c.pressure_gradient, parsePressureGradientForm);

@@ -19,7 +19,8 @@
 //                 ppe_laplacian, divergence, near_surface_det, alpha, pressure_gradient,
 //                 gradient_kernel, viscous_laplacian, xsph (epsilon), min_L_condition,
 //                 min_M_rcond, min_stencil_dominance, eta2_factor, wall_approach_pressure,
-//                 wall_extrapolation = hydrostatic|fluid_gradient, wall_guard_gap,
+//                 wall_extrapolation = hydrostatic|fluid_gradient, wall_extrapolation_bound,
+//                 wall_guard_gap,
 //                 clamp_negative_pressure, surface_jump_factor, surface_jump_min
 //   [scheme.surface]  method, lambda_surface, lambda_interior, det_surface,
 //                     scan_radius_factor

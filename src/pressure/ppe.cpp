@@ -132,6 +132,11 @@ Vec2 wallExtrapolationGradient(const PpeInputs& in, std::size_t w, std::size_t f
   const Vec2& fluid = in.fluid_pressure_gradient[f];
   if (!fluid.allFinite())
     return G;
+  if (in.gravity) {
+    const Vec2 hydrostatic = in.density * *in.gravity;
+    if ((fluid - hydrostatic).norm() > in.extrapolation_bound * hydrostatic.norm())
+      return G; // an impact, not a wave: the last step's gradient says little about this one
+  }
   return G.dot(n) * n + (fluid - fluid.dot(n) * n);
 }
 

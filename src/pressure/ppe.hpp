@@ -9,6 +9,8 @@
 // p_dummy = p_wall + rho0 g . (r_dummy - r_wall).
 #pragma once
 
+#include <limits>
+
 #include "operators/sph2_operators.hpp"
 #include "pressure/linear_solver.hpp"
 
@@ -53,6 +55,9 @@ struct PpeInputs {
   /// gradient along the wall. Empty (the default, and before the first step): rho (g - a_w).
   std::span<const Vec2> extrapolation_normal;
   std::span<const Vec2> fluid_pressure_gradient;
+  /// The fluid's gradient counts only where |grad p - rho g| <= this times rho |g| (with
+  /// gravity; without it, always).
+  double extrapolation_bound = std::numeric_limits<double>::infinity();
 };
 
 struct PpeSystem {
@@ -76,7 +81,8 @@ struct PpeSystem {
 /// The pressure gradient with which the row of wall particle w extrapolates fluid particle
 /// f's pressure onto w: rho (g - a_w) (a_w the wall's acceleration), or, with
 /// PpeInputs::fluid_pressure_gradient, f's own gradient along the wall and rho (g - a_w) . n n
-/// across it (n = extrapolation_normal[w]; a non-finite fluid gradient falls back).
+/// across it (n = extrapolation_normal[w]; a non-finite fluid gradient, or one farther from
+/// rho g than extrapolation_bound rho |g|, falls back).
 Vec2 wallExtrapolationGradient(const PpeInputs& in, std::size_t w, std::size_t f,
                                const Vec2& wall_acceleration);
 

@@ -120,6 +120,9 @@ void PpeSettings::validate() const {
     fail("scheme.alpha", alpha, "must be in [0, 1)");
   if (!(composite_penalty > 0.0 && composite_penalty <= 1.0))
     fail("scheme.composite_penalty", composite_penalty, "must be in (0, 1]");
+  if (!(wall_extrapolation_bound > 0.0))
+    fail("scheme.wall_extrapolation_bound", wall_extrapolation_bound,
+         "must be positive (a multiple of rho |g|; inf: no bound)");
   if (!(wall_guard_gap >= 0.0 && wall_guard_gap <= 1.0))
     fail("scheme.wall_guard_gap", wall_guard_gap,
          "must be in [0, 1] (spacings in front of a wall particle; 0: no guard)");

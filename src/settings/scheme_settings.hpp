@@ -109,6 +109,13 @@ struct PpeSettings {
   /// water line took g where the water had g + a, and the row next to the wall came apart
   /// (docs/projection_stability.md, "What breaks the standing wave").
   WallExtrapolation wall_extrapolation = WallExtrapolation::Hydrostatic;
+  /// FluidGradient uses a fluid particle's gradient only where it differs from rho g by at
+  /// most this many rho |g| (cases with gravity), elsewhere rho (g - a_w): a wave accelerates
+  /// the water by a fraction of g, an impact by many g, and there the previous step's
+  /// gradient is no extrapolation of this step's. Measured (2 cm Martin & Moyce dam break /
+  /// 1 cm standing wave, docs/projection_stability.md): 0.5 -> out at 0.876 s / 6.25 s, no bound
+  /// 0.805 s / 6.28 s, the hydrostatic rows 0.906 s / 2.47 s (half-spacing guard for the wave).
+  double wall_extrapolation_bound = 0.5;
   /// The kinematic wall guard (physics/wall_guard) stops fluid moving into a wall once it
   /// is closer than this many dx to a wall particle along its normal; 0 switches it off.
   /// At rest the first fluid column sits 1 dx from the wall layer, so the default 1 stops

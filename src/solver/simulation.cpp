@@ -243,6 +243,7 @@ struct Simulation::Impl {
         last_pressure_gradient.size() == next.size()) {
       in.extrapolation_normal = wall_normal;
       in.fluid_pressure_gradient = last_pressure_gradient;
+      in.extrapolation_bound = def.scheme.ppe.wall_extrapolation_bound;
     }
     return in;
   }

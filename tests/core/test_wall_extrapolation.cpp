@@ -35,6 +35,13 @@ TEST_CASE("the fluid-gradient extrapolation takes the fluid's gradient along the
   fluid[1] = Vec2(0.0, std::numeric_limits<double>::quiet_NaN());
   const Vec2 fallback = wallExtrapolationGradient(in, 0, 1, accel);
   CHECK(fallback.y() == Approx(-9810.0));
+  // The bound: a gradient 0.6 rho |g| away from rho g (an impact) falls back at bound 0.5 and
+  // counts at bound 1.
+  fluid[1] = Vec2(0.0, -9810.0 - 0.6 * 9810.0);
+  in.extrapolation_bound = 0.5;
+  CHECK(wallExtrapolationGradient(in, 0, 1, accel).y() == Approx(-9810.0));
+  in.extrapolation_bound = 1.0;
+  CHECK(wallExtrapolationGradient(in, 0, 1, accel).y() == Approx(-1.6 * 9810.0));
 }
 
 namespace {
@@ -71,7 +78,7 @@ TEST_CASE("a standing wave keeps the rows at the tank walls together with the fl
   // With the default wall treatment (Adami's hydrostatic extrapolation, the guard at one
   // spacing) the particles next to the walls pair up: the closest fluid pair is 0.12 dx apart
   // at t = 2.8 s and the wave breaks up at 3.20 s. With these two, 0.56 dx at 2.8 s (the
-  // periodic flume, no walls at all: 0.59 dx) and the break-up comes at 4.43 s.
+  // periodic flume, no walls at all: 0.59 dx) and the break-up comes at 4.41 s.
   CaseDefinition d = standingWave();
   d.scheme.ppe.wall_extrapolation = WallExtrapolation::FluidGradient;
   d.scheme.ppe.wall_guard_gap = 0.5;
