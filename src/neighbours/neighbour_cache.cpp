@@ -113,19 +113,7 @@ void NeighbourCache::filter(std::span<const Vec2> points, double radius2, Neighb
       }
       out.offsets[i + 1] = used; // local count, made global below
     }
-    base[static_cast<std::size_t>(t) + 1] = used;
-#pragma omp barrier
-#pragma omp single
-    {
-      for (int u = 0; u < threads; ++u)
-        base[static_cast<std::size_t>(u) + 1] += base[static_cast<std::size_t>(u)];
-      out.indices.resize(base[static_cast<std::size_t>(threads)]);
-    } // (implicit barrier)
-    const std::size_t offset = base[static_cast<std::size_t>(t)];
-    for (std::size_t i = from; i < to; ++i)
-      out.offsets[i + 1] += offset;
-    std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used),
-              out.indices.begin() + static_cast<std::ptrdiff_t>(offset));
+    joinThreadRows(out, base, t, threads, from, to, buffer, used);
   }
 }
 

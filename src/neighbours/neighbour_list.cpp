@@ -198,19 +198,7 @@ NeighbourList searchRows(std::span<const Vec2> points, std::size_t rows, double 
       }
       list.offsets[i + 1] = used; // local count, made global below
     }
-    base[static_cast<std::size_t>(t) + 1] = used;
-#pragma omp barrier
-#pragma omp single
-    {
-      for (int u = 0; u < threads; ++u)
-        base[static_cast<std::size_t>(u) + 1] += base[static_cast<std::size_t>(u)];
-      list.indices.resize(base[static_cast<std::size_t>(threads)]);
-    } // (implicit barrier)
-    const std::size_t offset = base[static_cast<std::size_t>(t)];
-    for (std::size_t i = block(t); i < block(t + 1); ++i)
-      list.offsets[i + 1] += offset;
-    std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used),
-              list.indices.begin() + static_cast<std::ptrdiff_t>(offset));
+    joinThreadRows(list, base, t, threads, block(t), block(t + 1), buffer, used);
   }
   return list;
 }
@@ -252,6 +240,24 @@ NeighbourList findNeighbours(std::span<const Vec2> points, double radius,
         }
       }
   return searchRows(extended, points.size(), radius, image_of);
+}
+
+void joinThreadRows(NeighbourList& list, std::vector<std::size_t>& base, int t, int threads,
+                    std::size_t from, std::size_t to, std::span<const std::uint32_t> buffer,
+                    std::size_t used) {
+  base[static_cast<std::size_t>(t) + 1] = used;
+#pragma omp barrier
+#pragma omp single
+  {
+    for (int u = 0; u < threads; ++u)
+      base[static_cast<std::size_t>(u) + 1] += base[static_cast<std::size_t>(u)];
+    list.indices.resize(base[static_cast<std::size_t>(threads)]);
+  } // (implicit barrier)
+  const std::size_t offset = base[static_cast<std::size_t>(t)];
+  for (std::size_t i = from; i < to; ++i)
+    list.offsets[i + 1] += offset;
+  std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used),
+            list.indices.begin() + static_cast<std::ptrdiff_t>(offset));
 }
 
 NeighbourList findNeighboursBruteForce(std::span<const Vec2> points, double radius) {

@@ -35,6 +35,15 @@ NeighbourList findNeighbours(std::span<const Vec2> points, double radius);
 NeighbourList findNeighbours(std::span<const Vec2> points, double radius,
                              const Periodicity& periodic);
 
+/// The last phase of a search that OpenMP thread t of `threads` ran into its own buffer:
+/// thread t holds the rows [from, to) in buffer[0, used) with list.offsets[i + 1] its local
+/// running count. Makes the offsets global and copies the buffer to its place, each thread
+/// its own, in row order. `base` is threads + 1 zeros shared by the team; every thread of the
+/// parallel region must call it (it holds a barrier). list.offsets must have its size.
+void joinThreadRows(NeighbourList& list, std::vector<std::size_t>& base, int t, int threads,
+                    std::size_t from, std::size_t to, std::span<const std::uint32_t> buffer,
+                    std::size_t used);
+
 /// O(N^2) reference search with the same contract, for tests.
 NeighbourList findNeighboursBruteForce(std::span<const Vec2> points, double radius);
 

@@ -21,6 +21,14 @@ std::vector<Vec2> lattice(int nx, int ny, double dx) {
   return p;
 }
 
+/// Every point moved by `along` in x plus a draw of `jitter` in each direction: one step of a
+/// uniform flow.
+void drift(std::vector<Vec2>& points, double along, std::uniform_real_distribution<double>& jitter,
+           std::mt19937& rng) {
+  for (auto& p : points)
+    p += Vec2(along + jitter(rng), jitter(rng));
+}
+
 void requireSameAsSearch(NeighbourCache& cache, const std::vector<Vec2>& points, double radius) {
   NeighbourList cached;
   cache.find(points, radius, Periodicity{}, cached);
@@ -42,8 +50,7 @@ TEST_CASE("neighbour cache equals the search and reuses its candidates for small
   NeighbourCache cache(0.3);
   for (int step = 0; step < 12; ++step) {
     requireSameAsSearch(cache, points, radius);
-    for (auto& p : points)
-      p += Vec2(0.02 * radius + small(rng), small(rng));
+    drift(points, 0.02 * radius, small, rng);
   }
   CHECK(cache.requests() == 12);
   CHECK(cache.searches() >= 2); // the drift outgrows the skin
@@ -79,11 +86,9 @@ TEST_CASE("neighbour cache shrinks its skin where the flow outgrows it every oth
   std::uniform_real_distribution<double> jitter(-0.002 * radius, 0.002 * radius);
   NeighbourCache cache(0.3);
   for (int step = 0; step < 10; ++step) {
-    for (auto& p : points)
-      p += Vec2(0.3 * radius + jitter(rng), jitter(rng));
+    drift(points, 0.3 * radius, jitter, rng);
     requireSameAsSearch(cache, points, radius);
-    for (auto& p : points)
-      p += Vec2(-0.02 * radius + jitter(rng), jitter(rng));
+    drift(points, -0.02 * radius, jitter, rng);
     requireSameAsSearch(cache, points, radius);
   }
   // Every long hop searches; the short ones are served, with a skin for them alone:
@@ -93,8 +98,7 @@ TEST_CASE("neighbour cache shrinks its skin where the flow outgrows it every oth
   CHECK(cache.skin() >= NeighbourCache::min_skin);
   // A slow flow afterwards: the skin grows back to the largest, and serves several requests.
   for (int step = 0; step < 40; ++step) {
-    for (auto& p : points)
-      p += Vec2(0.01 * radius + jitter(rng), jitter(rng));
+    drift(points, 0.01 * radius, jitter, rng);
     requireSameAsSearch(cache, points, radius);
   }
   CHECK(cache.skin() == 0.3);
