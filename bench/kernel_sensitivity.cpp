@@ -1,5 +1,6 @@
 // How far one particle's displacement reaches into a pair kernel: the compatible kernel
-// (operators/compatible_kernel.hpp) against the corrected kernel L^-1 grad W, on a case's
+// (operators/compatible_kernel.hpp), or the sbp kernel (operators/sbp_kernel.hpp) when the
+// case says scheme.gradient_kernel = "sbp", against the corrected kernel L^-1 grad W, on a case's
 // initial particles (docs/projection_stability.md, "Why the compatible kernel's surface does
 // not restore"). Prints |dK/dr|, the root of the summed squares over the pairs owned by
 // particles in each distance band from the moved particle, for a vertical displacement of
@@ -9,6 +10,7 @@
 #include "cases/scene_builder.hpp"
 #include "operators/basic_operators.hpp"
 #include "operators/compatible_kernel.hpp"
+#include "operators/sbp_kernel.hpp"
 #include "surface/free_surface.hpp"
 
 #include <algorithm>
@@ -75,8 +77,15 @@ int run(const Options& o) {
   q.position[c].y() += o.delta;
   const Geometry g1 = buildGeometry(q.position, q.volume, kernel);
   CompatibleKernel k0, k1;
-  buildCompatibleKernel(g, p.kind, surface.free_surface, k0, o.reach);
-  buildCompatibleKernel(g1, q.kind, surface.free_surface, k1, o.reach);
+  const bool sbp = d.scheme.gradient_kernel == GradientKernel::Sbp;
+  const char* name = sbp ? "sbp" : "compatible";
+  if (sbp) {
+    buildSbpKernel(g, p.kind, surface.free_surface, k0);
+    buildSbpKernel(g1, q.kind, surface.free_surface, k1);
+  } else {
+    buildCompatibleKernel(g, p.kind, surface.free_surface, k0, o.reach);
+    buildCompatibleKernel(g1, q.kind, surface.free_surface, k1, o.reach);
+  }
 
   constexpr std::array<double, 5> edges{1.5, 3, 6, 12, 24}; // band upper edges [dx]
   std::array<double, 6> compatible{}, corrected{};
@@ -98,11 +107,11 @@ int run(const Options& o) {
       corrected[band] += ((c1 - c0) / o.delta).squaredNorm();
     }
   std::printf("case %s, dx %g, %zu particles; moved surface particle %zu at (%.4f, %.4f) up by "
-              "%g m; compatible kernel reach %g supports\n",
+              "%g m; %s kernel (compatible: reach %g supports)\n",
               d.name.c_str(), d.dx, p.size(), c, p.position[c].x(), p.position[c].y(), o.delta,
-              o.reach);
-  std::printf("largest |K|: compatible %.3e, corrected %.3e; constraint errors %.1e / %.1e\n",
-              k_max, corrected_max, k0.consistency_error, k0.sum_error);
+              name, o.reach);
+  std::printf("largest |K|: %s %.3e, corrected %.3e; constraint errors %.1e / %.1e\n", name, k_max,
+              corrected_max, k0.consistency_error, k0.sum_error);
   // The sums S_k = sum_j V_j K_kj (h |S_k|, dimensionless) on the surface row: the discrete
   // boundary term, which multiplies the surface pressure's departure from the interior's
   // linear field in the gradient at that particle.
@@ -120,12 +129,13 @@ int run(const Options& o) {
     s_corrected += g.h * b.norm();
     ++rows;
   }
-  std::printf("surface row, mean h |sum_j V_j K_kj|: compatible %.3f, corrected %.3f (%zu "
+  std::printf("surface row, mean h |sum_j V_j K_kj|: %s %.3f, corrected %.3f (%zu "
               "particles)\n",
-              s_compatible / std::max<std::size_t>(rows, 1),
+              name, s_compatible / std::max<std::size_t>(rows, 1),
               s_corrected / std::max<std::size_t>(rows, 1), rows);
-  std::printf("| distance from the moved particle | compatible |dK/dr| | corrected |dK/dr| |\n"
-              "|---|---|---|\n");
+  std::printf("| distance from the moved particle | %s |dK/dr| | corrected |dK/dr| |\n"
+              "|---|---|---|\n",
+              name);
   for (std::size_t b = 0; b < compatible.size(); ++b) {
     const std::string lo = b == 0 ? "0" : std::to_string(edges[b - 1]).substr(0, 4);
     const std::string hi = b < edges.size() ? std::to_string(edges[b]).substr(0, 4) : "inf";

@@ -21,6 +21,7 @@ add_library(isph2_core STATIC
   operators/sph2_operators.cpp
   pointcloud/point_cloud.cpp
   operators/compatible_kernel.cpp
+  operators/sbp_kernel.cpp
   surface/free_surface.cpp
   settings/scheme_settings.cpp
   cases/initial_fields.cpp

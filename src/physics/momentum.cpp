@@ -178,8 +178,9 @@ std::vector<Vec2> pressureGradient(const Geometry& g, const Sph2Geometry* sph2,
     case GradientKernel::Standard: return gradientStandard(g, p);
     case GradientKernel::Corrected: return gradientCorrected(g, p);
     case GradientKernel::Compatible:
+    case GradientKernel::Sbp:
       if (compatible_kernel.size() != g.neighbours.pairCount())
-        throw std::logic_error("pressureGradient: compatible kernel missing");
+        throw std::logic_error("pressureGradient: per-pair kernel missing");
       return gradientWithKernel(g, p, compatible_kernel);
     case GradientKernel::Sph2:
       if (!sph2)

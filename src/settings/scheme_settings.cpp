@@ -30,11 +30,11 @@ constexpr EnumNames<ProjectionForm, 3> projection_forms{{{ProjectionForm::Single
 constexpr EnumNames<PressureGradientForm, 2> gradient_forms{
     {{PressureGradientForm::Difference, "difference"},
      {PressureGradientForm::Symmetric, "symmetric"}}};
-constexpr EnumNames<GradientKernel, 4> gradient_kernels{
-    {{GradientKernel::Standard, "standard"},
-     {GradientKernel::Corrected, "corrected"},
-     {GradientKernel::Sph2, "sph2"},
-     {GradientKernel::Compatible, "compatible"}}};
+constexpr EnumNames<GradientKernel, 5> gradient_kernels{{{GradientKernel::Standard, "standard"},
+                                                         {GradientKernel::Corrected, "corrected"},
+                                                         {GradientKernel::Sph2, "sph2"},
+                                                         {GradientKernel::Compatible, "compatible"},
+                                                         {GradientKernel::Sbp, "sbp"}}};
 constexpr EnumNames<LinearSolverKind, 7> solvers{
     {{LinearSolverKind::BicgstabIlut, "bicgstab_ilut"},
      {LinearSolverKind::BicgstabDiagonal, "bicgstab_diagonal"},

@@ -43,8 +43,9 @@ enum class PressureGradientForm { Difference, Symmetric };
 enum class ProjectionForm { Single, Quadratic, Quartic };
 /// Kernel gradient used by the difference-form pressure gradient (eq. 10).
 /// New kernels go last. Compatible: operators/compatible_kernel.hpp (G and its adjoint
-/// divergence both consistent).
-enum class GradientKernel { Standard, Corrected, Sph2, Compatible };
+/// divergence both consistent, K antisymmetric); Sbp: operators/sbp_kernel.hpp (the same two
+/// properties from the least change of each matrix entry, K not antisymmetric).
+enum class GradientKernel { Standard, Corrected, Sph2, Compatible, Sbp };
 /// New kinds go last: the ParaView filter (vtkISPH2Step) numbers them in this order.
 enum class LinearSolverKind {
   BicgstabIlut,

@@ -11,7 +11,7 @@ namespace isph2 {
 
 std::span<const Vec2> gradientKernel(const Geometry& g, GradientKernel kernel,
                                      std::span<const Vec2> compatible) {
-  if (kernel == GradientKernel::Compatible)
+  if (kernel == GradientKernel::Compatible || kernel == GradientKernel::Sbp)
     return compatible;
   return kernel == GradientKernel::Standard ? g.grad_w : g.grad_w_corrected;
 }

@@ -4,6 +4,7 @@
 #include "neighbours/neighbour_cache.hpp"
 #include "operators/basic_operators.hpp"
 #include "operators/compatible_kernel.hpp"
+#include "operators/sbp_kernel.hpp"
 #include "physics/momentum.hpp"
 #include "physics/piston.hpp"
 #include "physics/shifting.hpp"
@@ -224,6 +225,8 @@ struct Simulation::Impl {
     diag.close_particles = isph2::closeParticleCount(geometry, next.kind, 0.5 * def.dx);
     if (def.scheme.gradient_kernel == GradientKernel::Compatible)
       buildCompatibleKernel(geometry, next.kind, next.free_surface, compatible);
+    else if (def.scheme.gradient_kernel == GradientKernel::Sbp)
+      buildSbpKernel(geometry, next.kind, next.free_surface, compatible);
   }
 
   PpeInputs ppeInputs() const {

@@ -16,6 +16,7 @@ add_executable(isph2_core_tests
   test_step_checks.cpp
   test_time_step.cpp
   test_projection.cpp
+  test_sbp_kernel.cpp
   test_step_map.cpp
   test_wall_extrapolation.cpp
 )

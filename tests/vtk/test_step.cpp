@@ -56,7 +56,7 @@ TEST_CASE("step: every scheme part the case files know is selectable, in the cor
     st->SetDivergence(v);
     CHECK(st->GetDivergenceAsString() == isph2::name(static_cast<isph2::DivergenceForm>(v)));
   }
-  for (int v = 0; v <= 3; ++v) {
+  for (int v = 0; v <= 4; ++v) {
     st->SetGradientKernel(v);
     CHECK(st->GetGradientKernelAsString() == isph2::name(static_cast<isph2::GradientKernel>(v)));
   }
@@ -70,7 +70,7 @@ TEST_CASE("step: every scheme part the case files know is selectable, in the cor
           isph2::name(static_cast<isph2::NoiseDampingForm>(v)));
   }
   st->SetGradientKernel(99); // clamped to the last one, not past the names
-  CHECK(std::string(st->GetGradientKernelAsString()) == "compatible");
+  CHECK(std::string(st->GetGradientKernelAsString()) == "sbp");
 }
 
 TEST_CASE("step: stepping to t1 then t2 equals stepping straight to t2, bit for bit",

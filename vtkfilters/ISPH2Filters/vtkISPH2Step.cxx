@@ -66,7 +66,7 @@ const std::vector<std::string>& PartNames(int part)
   static const std::array<std::vector<std::string>, PART_COUNT> names = {
     Names<isph2::PpeLaplacian>(4, isph2::name), Names<isph2::DivergenceForm>(8, isph2::name),
     Names<isph2::PressureGradientForm>(2, isph2::name),
-    Names<isph2::GradientKernel>(4, isph2::name), Names<isph2::ViscousLaplacian>(2, isph2::name),
+    Names<isph2::GradientKernel>(5, isph2::name), Names<isph2::ViscousLaplacian>(2, isph2::name),
     Names<isph2::SurfaceMethod>(4, isph2::surfaceMethodName),
     Names<isph2::LinearSolverKind>(7, isph2::name), { "off", "on" },
     Names<isph2::ProjectionForm>(3, isph2::name), Names<isph2::NoiseDampingForm>(2, isph2::name)

@@ -113,7 +113,7 @@ public:
   ///@{
   /// Kernel gradient of the difference form: -1 case, 0 standard, 1 corrected, 2 sph2,
   /// 3 compatible (scheme.gradient_kernel). Default -1.
-  vtkSetClampMacro(GradientKernel, int, FROM_CASE, 3);
+  vtkSetClampMacro(GradientKernel, int, FROM_CASE, 4);
   vtkGetMacro(GradientKernel, int);
   const char* GetGradientKernelAsString();
   ///@}

@@ -163,6 +163,7 @@
           <Entry value="1" text="corrected"/>
           <Entry value="2" text="sph2"/>
           <Entry value="3" text="compatible"/>
+          <Entry value="4" text="sbp"/>
         </EnumerationDomain>
         <Documentation>Kernel gradient of the difference form (scheme.gradient_kernel); case keeps the case's choice.</Documentation>
       </IntVectorProperty>
