@@ -16,14 +16,14 @@ using Sparse = Eigen::SparseMatrix<double>;
 /// The unknowns of the least-change problem, per gradient component: u = h G_ik for every
 /// pair entry of a fluid row (pair p of row i) and every fluid row's diagonal, dimensionless.
 struct Layout {
-  std::vector<std::int64_t> first; ///< per particle: its row's first unknown, or -1
-  std::vector<std::int64_t> row;   ///< per particle: its first row constraint, or -1
+  std::vector<std::int64_t> first;   ///< per particle: its row's first unknown, or -1
+  std::vector<std::int64_t> row;     ///< per particle: its first row constraint, or -1
   std::vector<std::uint8_t> moments; ///< per particle: its row has the moment conditions
-  std::vector<std::int64_t> col;   ///< per particle: its first column constraint, or -1
+  std::vector<std::int64_t> col;     ///< per particle: its first column constraint, or -1
   std::int64_t unknowns = 0, constraints = 0;
   std::int64_t diagonal(const Geometry& g, std::size_t i) const {
-    return first[i] + static_cast<std::int64_t>(g.neighbours.offsets[i + 1] -
-                                                g.neighbours.offsets[i]);
+    return first[i] +
+           static_cast<std::int64_t>(g.neighbours.offsets[i + 1] - g.neighbours.offsets[i]);
   }
 };
 
@@ -55,9 +55,9 @@ Layout layout(const Geometry& g, std::span<const Kind> kind,
   return l;
 }
 
-/// J: the constraints on u (the same for both components). Row constraint of i:
-/// sum u = 0 and (with moments) sum u r_ij / h = e_c; column constraint of k: sum_i (V_i / V) u_ik = 0 and
-/// sum_i (V_i / V) u_ik (x_i - x_k) / h = -(V_k / V) e_c, V the mean volume.
+/// J: the constraints on u (the same for both components). Row constraint of i: sum u = 0
+/// and (with moments) sum u r_ij / h = e_c. Column constraint of k: sum_i (V_i / V) u_ik = 0
+/// and sum_i (V_i / V) u_ik (x_i - x_k) / h = -(V_k / V) e_c, V the mean volume.
 Sparse constraintMatrix(const Geometry& g, const Layout& l, double mean_volume) {
   const auto& nl = g.neighbours;
   const double h = g.h;

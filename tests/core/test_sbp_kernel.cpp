@@ -93,7 +93,8 @@ TEST_CASE("sbp kernel: exact for linear fields in G and in its adjoint divergenc
     div_error = std::max({div_error, std::abs(div_u[i]), std::abs(div_l[i] - 0.5)});
     corrected_div_error = std::max(corrected_div_error, std::abs(div_0[i]));
   }
-  INFO(unknowns << " unknowns; corrected kernel's adjoint of a uniform flow " << corrected_div_error);
+  INFO(unknowns << " unknowns; corrected kernel's adjoint of a uniform flow "
+                << corrected_div_error);
   CHECK(grad_error < 1e-8);
   CHECK(div_error < 1e-8);
   CHECK(corrected_div_error > 1.0);
@@ -123,7 +124,8 @@ TEST_CASE("composite projection with the sbp kernel on the disordered square: ra
   CHECK(r.radius <= 1.0 + 1e-9);
   CHECK(r.above_one == 0);
   CHECK(r.norm2 <= 1.0 + 1e-9);
-  CHECK(q.idempotence < 1e-4); // the composite's Morris penalty (eps 1e-6) is all that is left; the paper's: 0.1
+  // What is left of idempotence is the composite's Morris penalty (eps 1e-6); the paper's 0.1.
+  CHECK(q.idempotence < 1e-4);
   CHECK(q.uniform_change < 1e-9);
   CHECK(q.rotation_change < 1e-9);
 }
