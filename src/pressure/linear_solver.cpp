@@ -47,9 +47,14 @@ public:
   }
   void compute(const SparseMatrix& A) override {
     A_ = &A;
-    solver_.compute(A);
+    if (A.rows() > 0) // the preconditioners divide by the size: an empty system skips them
+      solver_.compute(A);
   }
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (A_->rows() == 0) {
+      x.resize(0);
+      return measuredReport(*A_, b, x, 0, settings_.tolerance);
+    }
     if (solver_.info() != Eigen::Success) {
       SolveReport r;
       r.message = "preconditioner could not be built (zero pivot?)";
@@ -96,9 +101,17 @@ public:
   void compute(const SparseMatrix& A) override {
     A_ = &A;
     column_major_ = A;
-    solver_.compute(column_major_);
+    // No unknowns (every fluid particle on the surface, walls eliminated: the composite
+    // PPE of a thin layer): CHOLMOD rejects an empty matrix and the solve would read freed
+    // memory, so an empty system is solved by the empty vector without a factorisation.
+    if (A.rows() > 0)
+      solver_.compute(column_major_);
   }
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (A_->rows() == 0) {
+      x.resize(0);
+      return measuredReport(*A_, b, x, 0, settings_.tolerance);
+    }
     if (solver_.info() != Eigen::Success) {
       SolveReport r;
       r.message = failure_;

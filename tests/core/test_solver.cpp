@@ -127,6 +127,27 @@ TEST_CASE("every linear-solver back-end solves the same PPE to its tolerance", "
   CHECK(p.size() > 0);
 }
 
+TEST_CASE("every linear-solver back-end solves an empty system (a PPE without unknowns)",
+          "[solver]") {
+  // The composite PPE of a layer whose fluid particles are all on the surface has no
+  // unknowns; CHOLMOD and UMFPACK reject an empty matrix (CHOLMOD's solve then crashed).
+  const SparseMatrix A(0, 0);
+  const Eigen::VectorXd b(0);
+  for (auto kind :
+       {LinearSolverKind::Cholmod, LinearSolverKind::Umfpack, LinearSolverKind::BicgstabIlut,
+        LinearSolverKind::BicgstabIlu0, LinearSolverKind::BicgstabDiagonal}) {
+    LinearSolverSettings s;
+    s.kind = kind;
+    auto solver = makeLinearSolver(s);
+    solver->compute(A);
+    Eigen::VectorXd x;
+    const SolveReport r = solver->solve(b, x);
+    INFO(solver->name() << ": " << r.message);
+    CHECK(r.converged);
+    CHECK(x.size() == 0);
+  }
+}
+
 TEST_CASE("a time step above the CFL limit is a numerical failure naming the check", "[solver]") {
   CaseDefinition d = hydrostaticTank(0.04);
   d.initial.velocity = InitialVelocity::RigidRotation;
