@@ -140,3 +140,26 @@ TEST_CASE("lattice still water stays at rest with the sbp kernel and the composi
     speed = sim.step().max_speed;
   CHECK(speed < 1e-6);
 }
+
+TEST_CASE("the disordered square keeps its kinetic energy over 500 steps with the sbp kernel "
+          "and the composite PPE, where the paper's projection gains",
+          "[projection]") {
+  auto energyChange = [](CaseDefinition d) {
+    Simulation sim(d, buildParticles(d));
+    double ke0 = 0.0, ke = 0.0;
+    for (int s = 0; s < 500; ++s) {
+      ke = sim.step().kinetic_energy;
+      if (s == 0)
+        ke0 = ke;
+    }
+    return ke / ke0 - 1.0;
+  };
+  CaseDefinition d = disorderedSquare(0.1); // 10 across: the stability matrix's base row
+  const double paper = energyChange(d);
+  useSbpProjection(d);
+  const double sbp = energyChange(d);
+  INFO("kinetic energy change over 500 steps of 1e-3 s: paper " << paper << ", sbp " << sbp);
+  CHECK(paper > 0.005); // measured +1.28 % by 0.5 s
+  CHECK(sbp <= 0.0);   // W-orthogonal: the projection never adds energy here
+  CHECK(sbp > -0.002); // and consistent: a rigid rotation is not damped away
+}
