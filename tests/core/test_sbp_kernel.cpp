@@ -159,7 +159,7 @@ TEST_CASE("the disordered square keeps its kinetic energy over 500 steps with th
   useSbpProjection(d);
   const double sbp = energyChange(d);
   INFO("kinetic energy change over 500 steps of 1e-3 s: paper " << paper << ", sbp " << sbp);
-  CHECK(paper > 0.005); // measured +1.28 % by 0.5 s
+  CHECK(paper > 0.005); // measured +1.6 % by 0.5 s
   CHECK(sbp <= 0.0);    // W-orthogonal: the projection never adds energy here
   CHECK(sbp > -0.002);  // and consistent: a rigid rotation is not damped away
 }
