@@ -102,8 +102,8 @@ public:
     A_ = &A;
     column_major_ = A;
     // No unknowns (every fluid particle on the surface, walls eliminated: the composite
-    // PPE of a thin layer): CHOLMOD rejects an empty matrix and the solve would read freed
-    // memory, so an empty system is solved by the empty vector without a factorisation.
+    // PPE of a thin layer): CHOLMOD rejects an empty matrix and the process crashed in the
+    // factorisation, so an empty system is solved by the empty vector without one.
     if (A.rows() > 0)
       solver_.compute(column_major_);
   }

@@ -130,7 +130,7 @@ TEST_CASE("every linear-solver back-end solves the same PPE to its tolerance", "
 TEST_CASE("every linear-solver back-end solves an empty system (a PPE without unknowns)",
           "[solver]") {
   // The composite PPE of a layer whose fluid particles are all on the surface has no
-  // unknowns; CHOLMOD and UMFPACK reject an empty matrix (CHOLMOD's solve then crashed).
+  // unknowns; CHOLMOD's factorisation crashed on the empty matrix, ILUT divided by zero.
   const SparseMatrix A(0, 0);
   const Eigen::VectorXd b(0);
   for (auto kind :
