@@ -18,22 +18,6 @@ using namespace isph2;
 
 namespace {
 
-/// The paper's rotating square (no walls, no gravity), coarse and disordered.
-CaseDefinition rotatingSquare(double dx, double disorder) {
-  CaseDefinition d = test::rotatingSquareCase(dx);
-  d.domain_lo = Vec2(-2.5, -2.5);
-  d.domain_hi = Vec2(2.5, 2.5);
-  d.initial.pressure = InitialPressure::RotatingSquareSeries;
-  d.initial.disorder = disorder;
-  return d;
-}
-
-void useCompositeProjection(CaseDefinition& d) {
-  d.scheme.ppe.laplacian = PpeLaplacian::Composite;
-  d.scheme.gradient_kernel = GradientKernel::Compatible;
-  d.scheme.solver.kind = LinearSolverKind::Cholmod;
-}
-
 /// The Taylor-Green vortex (U = 1 m/s, Re 100) in the periodic unit box, disorder 0.25 dx.
 CaseDefinition taylorGreenBox(double dx) {
   CaseDefinition d = test::periodicBoxCase(dx);
@@ -68,14 +52,12 @@ ProjectionProbe probeAtStart(const CaseDefinition& d) {
 TEST_CASE("compatible kernel: antisymmetric, exact for linear fields, zero sums at the "
           "pressure unknowns on a disordered square with a free surface",
           "[projection]") {
-  const CaseDefinition d = rotatingSquare(0.05, 0.25);
-  const ParticleSet p = buildParticles(d);
-  const Kernel kernel = makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx);
-  const Geometry g = buildGeometry(p.position, p.volume, kernel);
-  std::vector<std::uint8_t> candidate(p.size(), 1);
-  const SurfaceResult surface = detectFreeSurface(g, d.scheme.surface, candidate);
+  const test::FrozenParticles f =
+      test::freezeInitialParticles(test::freeRotatingSquareCase(0.05, 0.25));
+  const ParticleSet& p = f.particles;
+  const Geometry& g = f.geometry;
   CompatibleKernel c;
-  buildCompatibleKernel(g, p.kind, surface.free_surface, c);
+  buildCompatibleKernel(g, p.kind, f.surface.free_surface, c);
   INFO("moment error " << c.consistency_error << ", sum error " << c.sum_error);
   CHECK(c.consistency_error < 1e-9);
   CHECK(c.sum_error < 1e-9);
@@ -110,14 +92,14 @@ TEST_CASE("compatible kernel: antisymmetric, exact for linear fields, zero sums 
 TEST_CASE("projection probe: the paper's projection amplifies on disordered particles, the "
           "composite projection with the compatible kernel does not and keeps rigid motions",
           "[projection]") {
-  CaseDefinition d = rotatingSquare(0.05, 0.25);
+  CaseDefinition d = test::freeRotatingSquareCase(0.05, 0.25);
   const ProjectionProbe paper = probeAtStart(d);
   const SpectrumReport growing = projectionSpectrum(paper, 1);
   INFO("paper's projection: radius " << growing.radius);
   CHECK(growing.radius > 1.0 + 1e-4); // the probe sees the amplification the issue measured
   CHECK(projectionQuality(paper).rotation_change < 1e-12); // consistent, though amplifying
 
-  useCompositeProjection(d);
+  test::useCompositeProjection(d, GradientKernel::Compatible);
   const ProjectionProbe composite = probeAtStart(d);
   const SpectrumReport r = projectionSpectrum(composite, 1, 2000);
   const ProjectionQuality q = projectionQuality(composite);
@@ -135,7 +117,7 @@ TEST_CASE("projection probe: the paper's projection amplifies on disordered part
 TEST_CASE("quadratic projection: the disordered square's growing modes decay, rigid motions "
           "are kept",
           "[projection]") {
-  CaseDefinition d = rotatingSquare(0.05, 0.25);
+  CaseDefinition d = test::freeRotatingSquareCase(0.05, 0.25);
   d.scheme.solver.kind = LinearSolverKind::Umfpack;
   const SpectrumReport single = projectionSpectrum(probeAtStart(d), 0, 2000); // dense only
   d.scheme.ppe.projection = ProjectionForm::Quadratic;
@@ -156,7 +138,7 @@ TEST_CASE("composite projection with the compatible kernel in a periodic box: th
           "with no Dirichlet or wall particle are regularised, and the Taylor-Green vortex runs",
           "[projection]") {
   CaseDefinition d = taylorGreenBox(0.1);
-  useCompositeProjection(d);
+  test::useCompositeProjection(d, GradientKernel::Compatible);
   // Before the regularisation: "the constraints cannot be met (singular system)" at step 1,
   // and CHOLMOD failing on the composite matrix a few steps later.
   const double decay = kineticEnergyDecay(d);
@@ -187,7 +169,7 @@ TEST_CASE("quadratic projection in a periodic box: the second solve's right-hand
 TEST_CASE("quartic projection: on the disordered square no eigenvalue exceeds 1 + 1e-6 (the "
           "quadratic one leaves a complex pair above), rigid motions are kept",
           "[projection]") {
-  CaseDefinition d = rotatingSquare(0.05, 0.25);
+  CaseDefinition d = test::freeRotatingSquareCase(0.05, 0.25);
   d.scheme.solver.kind = LinearSolverKind::Umfpack;
   d.scheme.ppe.projection = ProjectionForm::Quadratic;
   const SpectrumReport quadratic = projectionSpectrum(probeAtStart(d), 0, 2000); // dense only

@@ -20,21 +20,6 @@ using namespace isph2;
 
 namespace {
 
-CaseDefinition disorderedSquare(double dx) {
-  CaseDefinition d = test::rotatingSquareCase(dx);
-  d.domain_lo = Vec2(-2.5, -2.5);
-  d.domain_hi = Vec2(2.5, 2.5);
-  d.initial.pressure = InitialPressure::RotatingSquareSeries;
-  d.initial.disorder = 0.25;
-  return d;
-}
-
-void useSbpProjection(CaseDefinition& d) {
-  d.scheme.ppe.laplacian = PpeLaplacian::Composite;
-  d.scheme.gradient_kernel = GradientKernel::Sbp;
-  d.scheme.solver.kind = LinearSolverKind::Cholmod;
-}
-
 /// (D v)_k = -(1/V_k) sum_i V_i G_ik . v_i over the fluid rows i, G_ik the matrix entries of
 /// the difference form with kernel K (pair entries V_k K_ik, diagonal -sum_j V_j K_ij).
 std::vector<double> adjointDivergence(const Geometry& g, std::span<const Kind> kind,
@@ -61,12 +46,11 @@ std::vector<double> adjointDivergence(const Geometry& g, std::span<const Kind> k
 TEST_CASE("sbp kernel: exact for linear fields in G and in its adjoint divergence on a "
           "disordered square with a free surface, from a change of the kernel's own size",
           "[projection]") {
-  const CaseDefinition d = disorderedSquare(0.05);
-  const ParticleSet p = buildParticles(d);
-  const Kernel kernel = makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx);
-  const Geometry g = buildGeometry(p.position, p.volume, kernel);
-  std::vector<std::uint8_t> candidate(p.size(), 1);
-  const SurfaceResult surface = detectFreeSurface(g, d.scheme.surface, candidate);
+  const test::FrozenParticles f =
+      test::freezeInitialParticles(test::freeRotatingSquareCase(0.05, 0.25));
+  const ParticleSet& p = f.particles;
+  const Geometry& g = f.geometry;
+  const SurfaceResult& surface = f.surface;
   CompatibleKernel c;
   buildSbpKernel(g, p.kind, surface.free_surface, c);
   INFO("row error " << c.consistency_error << ", column error " << c.sum_error);
@@ -112,8 +96,8 @@ TEST_CASE("sbp kernel: exact for linear fields in G and in its adjoint divergenc
 TEST_CASE("composite projection with the sbp kernel on the disordered square: radius 1, "
           "idempotent, rigid motions kept",
           "[projection]") {
-  CaseDefinition d = disorderedSquare(0.05);
-  useSbpProjection(d);
+  CaseDefinition d = test::freeRotatingSquareCase(0.05, 0.25);
+  test::useCompositeProjection(d, GradientKernel::Sbp);
   Simulation sim(d, buildParticles(d));
   const ProjectionProbe probe(sim.freezeProjection());
   const SpectrumReport r = projectionSpectrum(probe, 1, 2000);
@@ -133,7 +117,7 @@ TEST_CASE("composite projection with the sbp kernel on the disordered square: ra
 TEST_CASE("lattice still water stays at rest with the sbp kernel and the composite PPE",
           "[projection]") {
   CaseDefinition d = test::hydrostaticTankCase(0.025);
-  useSbpProjection(d);
+  test::useCompositeProjection(d, GradientKernel::Sbp);
   Simulation sim(d, buildParticles(d));
   double speed = 0.0;
   for (int s = 0; s < 300; ++s)
@@ -154,9 +138,10 @@ TEST_CASE("the disordered square keeps its kinetic energy over 500 steps with th
     }
     return ke / ke0 - 1.0;
   };
-  CaseDefinition d = disorderedSquare(0.1); // 10 across: the stability matrix's base row
+  CaseDefinition d =
+      test::freeRotatingSquareCase(0.1, 0.25); // 10 across: the stability matrix's base row
   const double paper = energyChange(d);
-  useSbpProjection(d);
+  test::useCompositeProjection(d, GradientKernel::Sbp);
   const double sbp = energyChange(d);
   INFO("kinetic energy change over 500 steps of 1e-3 s: paper " << paper << ", sbp " << sbp);
   CHECK(paper > 0.005); // measured +1.6 % by 0.5 s

@@ -2,7 +2,10 @@
 #pragma once
 
 #include "cases/case_definition.hpp"
+#include "cases/scene_builder.hpp"
+#include "operators/geometry.hpp"
 #include "particles/particle_set.hpp"
+#include "surface/free_surface.hpp"
 
 #include <cstdint>
 #include <random>
@@ -23,6 +26,42 @@ inline CaseDefinition rotatingSquareCase(double dx) {
   d.initial.omega = 1.0;
   d.time.dt = 1e-3;
   return d;
+}
+
+/// The paper's rotating square as its case file has it (a +-2.5 m domain, the series
+/// pressure), moved off the lattice by up to +-disorder dx: the projection tests' square.
+inline CaseDefinition freeRotatingSquareCase(double dx, double disorder) {
+  CaseDefinition d = rotatingSquareCase(dx);
+  d.domain_lo = Vec2(-2.5, -2.5);
+  d.domain_hi = Vec2(2.5, 2.5);
+  d.initial.pressure = InitialPressure::RotatingSquareSeries;
+  d.initial.disorder = disorder;
+  return d;
+}
+
+/// The composite (least-squares) PPE with a per-pair kernel (compatible or sbp), solved
+/// directly, as docs/usage.md says to run it.
+inline void useCompositeProjection(CaseDefinition& d, GradientKernel kernel) {
+  d.scheme.ppe.laplacian = PpeLaplacian::Composite;
+  d.scheme.gradient_kernel = kernel;
+  d.scheme.solver.kind = LinearSolverKind::Cholmod;
+}
+
+/// A case's initial particles with their geometry and free-surface flags (every particle a
+/// candidate): what a per-pair kernel is built from.
+struct FrozenParticles {
+  ParticleSet particles;
+  Geometry geometry;
+  SurfaceResult surface;
+};
+
+inline FrozenParticles freezeInitialParticles(const CaseDefinition& d) {
+  FrozenParticles f{buildParticles(d), {}, {}};
+  const Kernel kernel = makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx);
+  f.geometry = buildGeometry(f.particles.position, f.particles.volume, kernel);
+  std::vector<std::uint8_t> candidate(f.particles.size(), 1);
+  f.surface = detectFreeSurface(f.geometry, d.scheme.surface, candidate);
+  return f;
 }
 
 /// A unit box of fluid, periodic both ways (no surface, no wall: surface detection off).
