@@ -247,6 +247,7 @@ SchemeSettings SchemeSettings::conventional() {
   s.gradient_kernel = GradientKernel::Standard;
   s.viscous_laplacian = ViscousLaplacian::Morris;
   s.surface.method = SurfaceMethod::Marrone;
+  s.noise_damping = 0.0; // conventional ISPH as the paper compares it: no stabilisation
   return s;
 }
 

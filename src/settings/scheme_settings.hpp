@@ -211,16 +211,18 @@ struct SchemeSettings {
   PressureGradientForm pressure_gradient = PressureGradientForm::Difference;
   GradientKernel gradient_kernel = GradientKernel::Corrected;
   ViscousLaplacian viscous_laplacian = ViscousLaplacian::Sph2;
-  /// A dissipative stabilisation [ours; 0, the paper's scheme, by default]: a viscosity
-  /// nu_n = noise_damping h^2 [1/s times m^2] acting only on the velocity's deviation from
-  /// its local linear field (physics/momentum.hpp noiseViscousAcceleration). It leaves
-  /// uniform flow, rigid rotation and every linear field alone and damps particle-scale
-  /// noise at about noise_damping per second: on disordered particles the projection pumps
-  /// energy into such modes near the free surface (docs/projection_stability.md). Explicit,
-  /// substepped where dt is above its own limit (physics/momentum.hpp noiseDampingLimit:
-  /// 0.125 / noise_damping for the viscous form). noise_damping_form chooses the operator.
-  double noise_damping = 0.0;
-  NoiseDampingForm noise_damping_form = NoiseDampingForm::Viscous;
+  /// A dissipative stabilisation [ours]: damping of the velocity's deviation from its local
+  /// linear field (physics/momentum.hpp noiseDampingAcceleration), which leaves uniform
+  /// flow, rigid rotation and every linear field alone and damps particle-scale noise: on
+  /// disordered particles the projection pumps energy into such modes near the free surface
+  /// (docs/projection_stability.md). The I-SPH(2) default is the biharmonic form at 4 1/s
+  /// (a = -4 N~(N~ v), N~ the dimensionless pair operator: noise damped at up to ~200 1/s, a
+  /// resolved flow by the square of its small residual); 0 is the paper's scheme and the
+  /// conventional preset's. The viscous form is a viscosity noise_damping h^2 on the same
+  /// deviation. Explicit, substepped where dt is above its own limit
+  /// (physics/momentum.hpp noiseDampingLimit).
+  double noise_damping = 4.0;
+  NoiseDampingForm noise_damping_form = NoiseDampingForm::Biharmonic;
   SurfaceSettings surface;
   LinearSolverSettings solver;
   ShiftingSettings shifting;

@@ -139,6 +139,9 @@ TEST_CASE("composite projection with the compatible kernel in a periodic box: th
           "[projection]") {
   CaseDefinition d = taylorGreenBox(0.1);
   test::useCompositeProjection(d, GradientKernel::Compatible);
+  // The bounds below are the projection's: without the default noise damping, which on 10
+  // particles per wavelength takes the decay to 0.64 (measured).
+  d.scheme.noise_damping = 0.0;
   // Before the regularisation: "the constraints cannot be met (singular system)" at step 1,
   // and CHOLMOD failing on the composite matrix a few steps later.
   const double decay = kineticEnergyDecay(d);

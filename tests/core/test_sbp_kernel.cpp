@@ -126,7 +126,8 @@ TEST_CASE("lattice still water stays at rest with the sbp kernel and the composi
 }
 
 TEST_CASE("the disordered square keeps its kinetic energy over 500 steps with the sbp kernel "
-          "and the composite PPE, where the paper's projection gains",
+          "and the composite PPE, where the paper's projection gains unless the default noise "
+          "damping holds it",
           "[projection]") {
   auto energyChange = [](CaseDefinition d) {
     Simulation sim(d, buildParticles(d));
@@ -140,11 +141,16 @@ TEST_CASE("the disordered square keeps its kinetic energy over 500 steps with th
   };
   CaseDefinition d =
       test::freeRotatingSquareCase(0.1, 0.25); // 10 across: the stability matrix's base row
+  const double damped = energyChange(d);       // the I-SPH(2) default: biharmonic damping, 4 1/s
+  d.scheme.noise_damping = 0.0;                // the projections alone from here on
   const double paper = energyChange(d);
   test::useCompositeProjection(d, GradientKernel::Sbp);
   const double sbp = energyChange(d);
-  INFO("kinetic energy change over 500 steps of 1e-3 s: paper " << paper << ", sbp " << sbp);
+  INFO("kinetic energy change over 500 steps of 1e-3 s: paper " << paper << ", sbp " << sbp
+                                                                << ", paper + damping " << damped);
   CHECK(paper > 0.005); // measured +1.6 % by 0.5 s
   CHECK(sbp <= 0.0);    // W-orthogonal: the projection never adds energy here
   CHECK(sbp > -0.002);  // and consistent: a rigid rotation is not damped away
+  CHECK(damped <= 0.0); // measured -0.22 %: the damping takes out what the projection pumps in
+  CHECK(damped > -0.005);
 }

@@ -288,17 +288,27 @@ TEST_CASE("the energy budget's four phases add up to the step's change of total 
   }
 }
 
-TEST_CASE("without gravity the energy budget is the pressure's alone", "[solver][diagnostics]") {
-  const CaseDefinition d = test::rotatingSquareCase(0.1);
+TEST_CASE("without gravity the energy budget is the pressure's alone, and the noise damping's "
+          "where it is on",
+          "[solver][diagnostics]") {
+  CaseDefinition d = test::rotatingSquareCase(0.1);
+  d.scheme.noise_damping = GENERATE(0.0, 4.0); // the paper's scheme; the I-SPH(2) default
   Simulation sim(d, buildParticles(d));
-  double kinetic = -1.0;
+  double kinetic = -1.0, forces = 0.0;
   for (int s = 0; s < 3; ++s) {
     const StepDiagnostics& g = sim.step();
-    CHECK(g.energy_change.forces == 0.0);
+    if (d.scheme.noise_damping == 0.0)
+      CHECK(g.energy_change.forces == 0.0);
+    else
+      CHECK(g.energy_change.forces <= 0.0); // the damping only takes energy out
+    forces += g.energy_change.forces;
     CHECK(g.energy_change.advection == 0.0);
     CHECK(g.energy_change.shift == 0.0);
     if (kinetic >= 0.0)
-      CHECK(g.energy_change.pressure == Approx(g.kinetic_energy - kinetic).margin(1e-15));
+      CHECK(g.energy_change.forces + g.energy_change.pressure ==
+            Approx(g.kinetic_energy - kinetic).margin(1e-15));
     kinetic = g.kinetic_energy;
   }
+  // The first step's rigid rotation on the lattice is linear, so undamped; the next are not.
+  CHECK((forces < 0.0) == (d.scheme.noise_damping > 0.0));
 }

@@ -358,9 +358,10 @@ TEST_CASE("step: Noise Damping and its form reach the run's case, -1 keeps the c
   st->SetNoiseDamping(0.0);
   const double undamped = kinetic(outputAt(st.Get(), 0.02));
   st->SetNoiseDamping(1000.0);
+  st->SetNoiseDampingForm(0); // viscous (the case's default form is the biharmonic one)
   auto out = outputAt(st.Get(), 0.02);
   const double damped = kinetic(out);
-  INFO("sum |v|^2 after 10 steps: lambda 0 " << undamped << ", lambda 1000 " << damped);
+  INFO("sum |v|^2 after 10 steps: lambda 0 " << undamped << ", viscous lambda 1000 " << damped);
   CHECK(catcher->count == 0);
   CHECK(isph2test::fieldValue(out, "step") == 10);
   CHECK(damped < (1.0 - 1e-3) * undamped);
