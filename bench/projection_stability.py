@@ -21,6 +21,9 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ISPH2 = os.path.join(ROOT, "build", "bin", "isph2")
+# Every variant is the paper's scheme plus its own change: without the noise damping that the
+# isph2 preset applies by default since 2026-12-22 (a variant may set it again).
+PAPER = ["--set", "scheme.noise_damping=0"]
 
 VARIANTS = {
     "paper (I-SPH(2))": [],
@@ -57,7 +60,7 @@ FULL = QUICK + [
 
 def analyse(case, extra, at, variant):
     cmd = [ISPH2, "analyse", os.path.join(ROOT, case), "--modes", "1", "--at", str(at)]
-    cmd += extra + variant
+    cmd += PAPER + extra + variant
     env = dict(os.environ, OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "passive"))
     start = time.time()
     run = subprocess.run(cmd, capture_output=True, text=True, env=env)
@@ -101,7 +104,7 @@ STEP_CONFIGS = [
 
 def step_row(extra, variant):
     cmd = [ISPH2, "analyse", os.path.join(ROOT, "cases/hydrostatic.toml"), "--at", "0.002",
-           "--modes", "1", "--step-modes", "1", "--surface-stiffness"] + extra + variant
+           "--modes", "1", "--step-modes", "1", "--surface-stiffness"] + PAPER + extra + variant
     env = dict(os.environ, OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "passive"))
     start = time.time()
     run = subprocess.run(cmd, capture_output=True, text=True, env=env)

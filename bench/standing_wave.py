@@ -63,7 +63,7 @@ RUNS = {
     "quadratic": (None, ["scheme.projection=quadratic"]),
     "biharmonic": (None, BIHARMONIC),
     "biharmonic_shifting": (None, BIHARMONIC + ["scheme.shifting.enabled=true"]),
-    "viscous_damping": (None, ["scheme.noise_damping=20"]),
+    "viscous_damping": (None, ["scheme.noise_damping=20", "scheme.noise_damping_form=viscous"]),
     "disordered_shifting": (None, ["initial.disorder=0.25", "scheme.shifting.enabled=true"]),
     "disordered_biharmonic_shifting": (None, ["initial.disorder=0.25"] + BIHARMONIC +
                                        ["scheme.shifting.enabled=true"]),
@@ -76,9 +76,10 @@ RUNS = {
 
 
 def spec(name):
-    """(preset, sets, case file) of a variant."""
+    """(preset, sets, case file) of a variant: the paper's scheme (without the noise damping
+    that the isph2 preset applies by default since 2026-12-22) plus the variant's own sets."""
     preset, sets, *case = RUNS[name]
-    return preset, sets, case[0] if case else CASE
+    return preset, ["scheme.noise_damping=0"] + sets, case[0] if case else CASE
 
 
 def diagnostics(out):

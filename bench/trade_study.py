@@ -64,6 +64,9 @@ VARIANTS = {
     "isph2+div_corrected": ("isph2", ['scheme.divergence="corrected"'],
                             "I-SPH(2) with the corrected divergence everywhere"),
     "isph2+no_shift": ("isph2", ["scheme.shifting.enabled=false"], "I-SPH(2) without shifting"),
+    # The default biharmonic noise damping (since 2026-12-22) left out: the paper's scheme.
+    "isph2+no_damping": ("isph2", ["scheme.noise_damping=0"],
+                         "I-SPH(2) without the noise damping (the paper's scheme)"),
     "conv+no_shift": ("conventional", ["scheme.shifting.enabled=false"],
                       "conventional without shifting"),
     "isph2+ilut": ("isph2", ['solver.type="bicgstab_ilut"'], "BiCGSTAB + ILUT (fill 10, 1e-4)"),
@@ -103,6 +106,7 @@ PROBLEMS = {
             "isph2", "conventional", "isph2+ppe_morris", "conv+ppe_sph2",
             "isph2+grad_symmetric", "isph2+grad_sph2", "isph2+div_standard",
             "isph2+grad_standard", "isph2+div_corrected", "isph2+no_shift", "conv+no_shift",
+            "isph2+no_damping",
             "isph2+ilut", "isph2+umfpack", "isph2+tol1e-6", "isph2+tol1e-4", "isph2+cubic",
             "isph2+quintic", "isph2+h1.6"],
         # The presets also at the finest resolution, for finer conventional vs coarser I-SPH(2).
@@ -112,7 +116,8 @@ PROBLEMS = {
                 "front error at the reference points (T = 0.41 .. 3.33)"},
     "solitary": {
         "case": "cases/solitary_wave.toml", "until": 3.6,
-        "dx": [0.04, 0.2 / 7, 0.02], "variants": ["isph2", "conventional", "conv+dt1e-3"],
+        "dx": [0.04, 0.2 / 7, 0.02], "variants": ["isph2", "conventional", "conv+dt1e-3",
+                                                         "isph2+no_damping"],
         # Diagnostics every step: the gauges' peaks are sampled every step and steps counted.
         "set": ["time.dt=2e-3", "output.diagnostics_interval=0.0", "geometry.tank.width=4.0",
                 "geometry.fluid=[{origin=[0.0,0.0],size=[4.0,0.2]}]",

@@ -100,8 +100,10 @@ def page(meta, sections, out):
     body = ["<h1>isph2: the paper's three results, side by side</h1>",
             "<p>I-SPH(2) (Shirakami, Fujioka &amp; Asai) against conventional ISPH, as run by "
             "<code>sh scripts/main.sh</code> on %s. <b>Coarse resolutions</b>%s: the "
-            "paper's are 5 mm (commands at the end). %d simulations, %d at a time, one thread "
-            "each: %.0f s.</p>" % (
+            "paper's are 5 mm (commands at the end). I-SPH(2) and its variants run as the "
+            "paper ran them, without isph2's default noise damping (<code>--set "
+            "scheme.noise_damping=0</code>; docs/projection_stability.md). %d simulations, %d "
+            "at a time, one thread each: %.0f s.</p>" % (
                 datetime.datetime.now().strftime("%Y-%m-%d %H:%M"),
                 " (<b>--tiny</b>: a test run, far too coarse to read anything from)"
                 if meta.get("tiny") else "",

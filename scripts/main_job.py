@@ -30,27 +30,32 @@ PVBATCH = os.path.join(BIN, "isph2-pvbatch")
 FLUME = ["geometry.tank.width=6.0", "geometry.fluid=[{origin=[0.0,0.0],size=[6.0,0.2]}]",
          "gauges.elevation=[1.0,2.0,3.0,4.0]", "gauges.velocity=[[3.0,0.1]]"]
 MARRONE = ["scheme.surface.method=marrone"]
+# The paper's I-SPH(2): without isph2's default noise damping (2026-12-22), which holds the
+# paper's failing variants as well at these resolutions (docs/projection_stability.md, "The
+# default since 2026-12-22"), so that the page shows what the paper compares.
+PAPER_SCHEME = ["scheme.noise_damping=0"]
 
 # group, name, case, scheme, --set overrides, --until; and the tiny variant's overrides.
 RUNS = [
-    ("dam_break", "isph2", "cases/dam_break.toml", "isph2", ["resolution.dx=0.01"], 2.0),
+    ("dam_break", "isph2", "cases/dam_break.toml", "isph2",
+     ["resolution.dx=0.01"] + PAPER_SCHEME, 2.0),
     ("dam_break", "conventional", "cases/dam_break.toml", "conventional",
      ["resolution.dx=0.01"], 2.0),
     # The paper's "SPH(2) alone": its operators without the surface improvements (Marrone's
     # detection only, the corrected divergence also next to the surface).
     ("dam_break", "sph2_without_surface_improvements", "cases/dam_break.toml", "isph2",
-     ["resolution.dx=0.01", "scheme.surface.method=marrone", "scheme.divergence=corrected"],
-     2.0),
-    ("martin_moyce", "isph2", "cases/dam_break_mm2.toml", "isph2", [], None),
+     ["resolution.dx=0.01", "scheme.surface.method=marrone", "scheme.divergence=corrected"]
+     + PAPER_SCHEME, 2.0),
+    ("martin_moyce", "isph2", "cases/dam_break_mm2.toml", "isph2", PAPER_SCHEME, None),
     ("martin_moyce", "conventional", "cases/dam_break_mm2.toml", "conventional", [], None),
     ("rotating_square", "isph2", "cases/rotating_square.toml", "isph2",
-     ["resolution.dx=0.02", "time.dt=1e-3"], 2.0),
+     ["resolution.dx=0.02", "time.dt=1e-3"] + PAPER_SCHEME, 2.0),
     ("rotating_square", "isph2_without_detL", "cases/rotating_square.toml", "isph2",
-     ["resolution.dx=0.02", "time.dt=1e-3"] + MARRONE, 2.0),
+     ["resolution.dx=0.02", "time.dt=1e-3"] + MARRONE + PAPER_SCHEME, 2.0),
     ("rotating_square", "conventional", "cases/rotating_square.toml", "conventional",
      ["resolution.dx=0.02", "time.dt=1e-3"], 2.0),
     ("solitary_wave", "isph2", "cases/solitary_wave.toml", "isph2",
-     ["resolution.dx=0.02", "time.dt=2e-3"] + FLUME, 4.3),
+     ["resolution.dx=0.02", "time.dt=2e-3"] + FLUME + PAPER_SCHEME, 4.3),
     # Conventional ISPH needs the smaller step: with 2e-3 s a particle leaves the domain at
     # t = 1.41 s (measured), as bench/trade_study.py's conv+dt1e-3 variant says.
     ("solitary_wave", "conventional", "cases/solitary_wave.toml", "conventional",
@@ -65,12 +70,14 @@ TINY = {  # group: (extra overrides, until)
 # The paper's resolution of each group (the page prints these commands).
 PAPER = {
     "dam_break": "build/bin/isph2 run cases/dam_break.toml --scheme SCHEME [--set "
-                 "scheme.surface.method=marrone --set scheme.divergence=corrected] --out DIR"
+                 "scheme.surface.method=marrone --set scheme.divergence=corrected] "
+                 "[--set scheme.noise_damping=0] --out DIR"
                  "   # dx 5 mm, dt 5e-4 s, to t = 3 s",
     "martin_moyce": "build/bin/isph2 run cases/dam_break_mm2.toml --scheme SCHEME "
                     "--set resolution.dx=0.005 --out DIR",
     "rotating_square": "build/bin/isph2 run cases/rotating_square.toml --scheme SCHEME "
-                       "[--set scheme.surface.method=marrone] --out DIR"
+                       "[--set scheme.surface.method=marrone] [--set scheme.noise_damping=0] "
+                       "--out DIR"
                        "   # dx 5 mm, dt 1e-4 s, to t = 3 s",
     "solitary_wave": "build/bin/isph2 run cases/solitary_wave.toml --scheme SCHEME --out DIR"
                      "   # 14 m flume, dx 5 mm, dt 1e-4 s",

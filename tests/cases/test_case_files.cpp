@@ -188,3 +188,19 @@ TEST_CASE("absent keys keep the structs' defaults", "[cases]") {
   CHECK(d.scheme.solver.tolerance == SchemeSettings::isph2().solver.tolerance);
   CHECK(d.output.diagnostics_interval == OutputSettings{}.diagnostics_interval);
 }
+
+TEST_CASE("the isph2 preset damps particle-scale noise by default, the conventional preset and "
+          "noise_damping = 0 do not",
+          "[cases]") {
+  // The I-SPH(2) default since 2026-12-22 (docs/projection_stability.md): the biharmonic form
+  // at 4 1/s. The paper's schemes stay one key away.
+  const CaseDefinition d = loadCase(casePath("hydrostatic.toml"));
+  CHECK(d.scheme.noise_damping == 4.0);
+  CHECK(d.scheme.noise_damping_form == NoiseDampingForm::Biharmonic);
+  CaseOverrides conventional;
+  conventional.scheme_preset = "conventional";
+  CHECK(loadCase(casePath("hydrostatic.toml"), conventional).scheme.noise_damping == 0.0);
+  CaseOverrides paper;
+  paper.sets = {"scheme.noise_damping=0"};
+  CHECK(loadCase(casePath("hydrostatic.toml"), paper).scheme.noise_damping == 0.0);
+}

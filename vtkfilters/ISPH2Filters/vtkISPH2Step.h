@@ -161,8 +161,8 @@ public:
   ///@}
 
   ///@{
-  /// The noise damping [1/s] (scheme.noise_damping: a dissipative stabilisation, 0 off).
-  /// Default -1: the case's.
+  /// The noise damping [1/s] (scheme.noise_damping: a dissipative stabilisation, 0 off, the
+  /// paper's scheme; the I-SPH(2) preset's is 4, biharmonic). Default -1: the case's.
   vtkSetClampMacro(NoiseDamping, double, -1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(NoiseDamping, double);
   ///@}

@@ -229,7 +229,7 @@
       <DoubleVectorProperty name="NoiseDamping" label="Noise Damping" command="SetNoiseDamping"
                             number_of_elements="1" default_values="-1">
         <DoubleRangeDomain name="range" min="-1"/>
-        <Documentation>The noise damping [1/s] (scheme.noise_damping): a dissipative stabilisation, a viscosity noise_damping h^2 acting only on the velocity's deviation from its local linear field (0 off; -1 keeps the case's; docs/projection_stability.md).</Documentation>
+        <Documentation>The noise damping [1/s] (scheme.noise_damping): a dissipative stabilisation acting only on the velocity's deviation from its local linear field; the I-SPH(2) default is 4 with the biharmonic form (0 off, the paper's scheme; -1 keeps the case's; docs/projection_stability.md).</Documentation>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="NoiseDampingForm" label="Noise Damping Form"
@@ -239,7 +239,7 @@
           <Entry value="0" text="viscous"/>
           <Entry value="1" text="biharmonic"/>
         </EnumerationDomain>
-        <Documentation>The noise damping's operator (scheme.noise_damping_form); case keeps the case's choice. viscous: the viscosity above; biharmonic: its operator applied twice, -noise_damping N N (N dimensionless), which damps particle-scale noise as strongly but a resolved flow's small deviation from linear by its square (docs/projection_stability.md).</Documentation>
+        <Documentation>The noise damping's operator (scheme.noise_damping_form; the default is biharmonic); case keeps the case's choice. viscous: a viscosity noise_damping h^2 on that deviation; biharmonic: its operator applied twice, -noise_damping N N (N dimensionless), which damps particle-scale noise as strongly but a resolved flow's small deviation from linear by its square (docs/projection_stability.md).</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="OutputInterval" label="Output Interval" command="SetOutputInterval"
