@@ -74,12 +74,13 @@ PAPER = {
                  "[--set scheme.noise_damping=0] --out DIR"
                  "   # dx 5 mm, dt 5e-4 s, to t = 3 s",
     "martin_moyce": "build/bin/isph2 run cases/dam_break_mm2.toml --scheme SCHEME "
-                    "--set resolution.dx=0.005 --out DIR",
+                    "--set resolution.dx=0.005 [--set scheme.noise_damping=0] --out DIR",
     "rotating_square": "build/bin/isph2 run cases/rotating_square.toml --scheme SCHEME "
                        "[--set scheme.surface.method=marrone] [--set scheme.noise_damping=0] "
                        "--out DIR"
                        "   # dx 5 mm, dt 1e-4 s, to t = 3 s",
-    "solitary_wave": "build/bin/isph2 run cases/solitary_wave.toml --scheme SCHEME --out DIR"
+    "solitary_wave": "build/bin/isph2 run cases/solitary_wave.toml --scheme SCHEME "
+                     "[--set scheme.noise_damping=0] --out DIR"
                      "   # 14 m flume, dx 5 mm, dt 1e-4 s",
 }
 

@@ -216,7 +216,7 @@ struct SchemeSettings {
   /// flow, rigid rotation and every linear field alone and damps particle-scale noise: on
   /// disordered particles the projection pumps energy into such modes near the free surface
   /// (docs/projection_stability.md). The I-SPH(2) default is the biharmonic form at 4 1/s
-  /// (a = -4 N~(N~ v), N~ the dimensionless pair operator: noise damped at up to ~200 1/s, a
+  /// (a = -4 N~(N~ v), N~ the dimensionless pair operator: noise damped at up to 200-350 1/s, a
   /// resolved flow by the square of its small residual); 0 is the paper's scheme and the
   /// conventional preset's. The viscous form is a viscosity noise_damping h^2 on the same
   /// deviation. Explicit, substepped where dt is above its own limit
