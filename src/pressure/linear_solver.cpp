@@ -33,6 +33,14 @@ SolveReport measuredReport(const SparseMatrix& A, const Eigen::VectorXd& b,
 
 namespace {
 
+/// A system without unknowns (the composite PPE of a layer whose fluid particles are all on
+/// the surface): solved by the empty vector, with nothing factorised or preconditioned.
+SolveReport emptySolution(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                          double tolerance) {
+  x.resize(0);
+  return measuredReport(A, b, x, 0, tolerance);
+}
+
 template <class Preconditioner>
 class EigenBicgstab final : public LinearSolver {
 public:
@@ -51,10 +59,8 @@ public:
       solver_.compute(A);
   }
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
-    if (A_->rows() == 0) {
-      x.resize(0);
-      return measuredReport(*A_, b, x, 0, settings_.tolerance);
-    }
+    if (A_->rows() == 0)
+      return emptySolution(*A_, b, x, settings_.tolerance);
     if (solver_.info() != Eigen::Success) {
       SolveReport r;
       r.message = "preconditioner could not be built (zero pivot?)";
@@ -108,10 +114,8 @@ public:
       solver_.compute(column_major_);
   }
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
-    if (A_->rows() == 0) {
-      x.resize(0);
-      return measuredReport(*A_, b, x, 0, settings_.tolerance);
-    }
+    if (A_->rows() == 0)
+      return emptySolution(*A_, b, x, settings_.tolerance);
     if (solver_.info() != Eigen::Success) {
       SolveReport r;
       r.message = failure_;
