@@ -3,6 +3,7 @@
 
 #include "cases/scene_builder.hpp"
 #include "kernels/kernels.hpp"
+#include "operators/geometry.hpp"
 #include "physics/momentum.hpp"
 
 #include <algorithm>
@@ -68,23 +69,28 @@ void printLimit(const char* name, double limit, double dt, const std::string& fo
                 dt / limit);
 }
 
-/// The noise damping's own explicit limit: not a limit on dt (a step above it substeps), so
-/// it is printed with the substeps it costs rather than as a fraction of dt.
-void printNoiseDamping(const CaseDefinition& d) {
+/// The noise damping's own explicit limit on the initial particles: not a limit on dt (a step
+/// above it substeps), so it is printed with the substeps it costs rather than as a fraction
+/// of dt. Each step of a run bounds its own spectrum (physics/momentum.hpp
+/// noiseDampingSpectralBound), so a compressed flow substeps more than this says.
+void printNoiseDamping(const CaseDefinition& d, const ParticleSet& p) {
   const double lambda = d.scheme.noise_damping;
   if (lambda <= 0.0)
     return;
   const bool viscous = d.scheme.noise_damping_form == NoiseDampingForm::Viscous;
-  const double limit = noiseDampingLimit(d.scheme.noise_damping_form, lambda, d.time.viscous);
-  std::printf("  noise     %.3g s  (%s noise damping, lambda %g 1/s: %s; not a limit on dt: a "
+  const Geometry g =
+      buildGeometry(p.position, p.volume, makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx));
+  const double mu = noiseDampingSpectralBound(g, p.kind);
+  const double limit = noiseDampingLimit(d.scheme.noise_damping_form, lambda, mu);
+  std::printf("  noise     %.3g s  (%s noise damping, lambda %g 1/s: %s, mu = %.3g its spectral "
+              "bound on the initial particles; each step bounds its own; not a limit on dt: a "
               "longer step takes ceil(dt / it) substeps",
               limit, name(d.scheme.noise_damping_form).c_str(), lambda,
-              viscous ? "viscous / lambda" : "viscous^2 / (2 lambda)");
+              viscous ? "2 / (lambda mu)" : "2 / (lambda mu^2)", mu);
   if (!d.time.adaptive)
-    std::printf(
-        ", %d at dt %g s",
-        noiseDampingSubsteps(d.scheme.noise_damping_form, lambda, d.time.viscous, d.time.dt),
-        d.time.dt);
+    std::printf(", %d at dt %g s",
+                noiseDampingSubsteps(d.scheme.noise_damping_form, lambda, mu, d.time.dt),
+                d.time.dt);
   std::printf(")\n");
 }
 
@@ -123,7 +129,7 @@ void printTimeStep(const CaseDefinition& d, const ParticleSet& p) {
   const bool gravity = d.physics.gravity && d.physics.gravity->norm() > 0;
   printLimit("gravity", l.gravity, t.dt, gravity ? "gravity sqrt(h / |g|)" : "no gravity",
              t.adaptive);
-  printNoiseDamping(d);
+  printNoiseDamping(d, p);
 }
 
 /// Memory of one step, from the arrays the core keeps: a sketch of the peak, not a bound.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace isph2 {
@@ -147,13 +148,34 @@ std::vector<Vec2> noiseViscousAcceleration(const Geometry& g, double nu, std::sp
   return noiseViscous(g, nu, v, kind, fluidGradientInverses(g, kind));
 }
 
-double noiseDampingLimit(NoiseDampingForm form, double lambda, double viscous_factor) {
-  return form == NoiseDampingForm::Viscous ? viscous_factor / lambda
-                                           : viscous_factor * viscous_factor / (2.0 * lambda);
+double noiseDampingSpectralBound(const Geometry& g, std::span<const Kind> kind) {
+  const std::size_t n = g.particleCount();
+  const double h2 = g.h * g.h, eta2 = 0.01 * h2;
+  double bound = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : bound)
+  for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(n); ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    if (kind[i] != Kind::Fluid)
+      continue;
+    double diagonal = 0.0;
+    for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+      const std::uint32_t j = g.neighbours.indices[k];
+      if (kind[j] == Kind::Fluid)
+        diagonal += 2.0 * g.volume[j] * std::abs(g.r_ij[k].dot(g.grad_w[k])) /
+                    (g.r_ij[k].squaredNorm() + eta2);
+    }
+    bound = std::max(bound, 2.0 * h2 * diagonal);
+  }
+  return bound;
 }
 
-int noiseDampingSubsteps(NoiseDampingForm form, double lambda, double viscous_factor, double dt) {
-  const double limit = noiseDampingLimit(form, lambda, viscous_factor);
+double noiseDampingLimit(NoiseDampingForm form, double lambda, double mu) {
+  const double rate = lambda * (form == NoiseDampingForm::Viscous ? mu : mu * mu);
+  return rate > 0.0 ? 2.0 / rate : std::numeric_limits<double>::infinity();
+}
+
+int noiseDampingSubsteps(NoiseDampingForm form, double lambda, double mu, double dt) {
+  const double limit = noiseDampingLimit(form, lambda, mu);
   return static_cast<int>(std::max(1.0, std::ceil(dt / limit)));
 }
 

@@ -41,14 +41,21 @@ std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm f
                                            double h, std::span<const Vec2> v,
                                            std::span<const Kind> kind);
 
-/// The explicit (forward Euler) limit of noiseDampingAcceleration [s], whatever the
-/// resolution: with N~'s eigenvalues bounded by mu_b = 2 / viscous_factor (time.viscous, 0.125:
-/// mu_b = 16, against the -7.3 to -9.4 measured), viscous_factor / lambda for the viscous form
-/// (the usual time.viscous h^2 / nu_n) and 2 / (lambda mu_b^2) for the biharmonic one. A
-/// step above it substeps (solver/simulation.cpp), so it never limits dt.
-double noiseDampingLimit(NoiseDampingForm form, double lambda, double viscous_factor);
+/// An upper bound mu_G on |mu| over the spectrum of N~ (noiseDampingAcceleration) for the
+/// geometry g: Gershgorin's bound on its pair (Morris) part,
+///   mu_G = max_i 2 h^2 sum_j 2 V_j |r_ij . grad w_ij| / (r_ij^2 + eta^2)  (fluid i and j).
+/// The subtraction of the linear part only lowers the spectrum: measured |mu|max / mu_G =
+/// 0.62-0.69 on free patches at disorder 0-0.4 dx (docs/projection_stability.md). 0 without
+/// fluid pairs.
+double noiseDampingSpectralBound(const Geometry& g, std::span<const Kind> kind);
+
+/// The explicit (forward Euler) limit of noiseDampingAcceleration [s] for a spectrum within
+/// [-mu, 0] (mu: noiseDampingSpectralBound of the step's geometry): 2 / (lambda mu) for the
+/// viscous form, 2 / (lambda mu^2) for the biharmonic one; infinite for mu = 0. A step above it
+/// substeps (solver/simulation.cpp), so it never limits dt.
+double noiseDampingLimit(NoiseDampingForm form, double lambda, double mu);
 /// The substeps a step of dt takes for it: ceil(dt / noiseDampingLimit), at least 1.
-int noiseDampingSubsteps(NoiseDampingForm form, double lambda, double viscous_factor, double dt);
+int noiseDampingSubsteps(NoiseDampingForm form, double lambda, double mu, double dt);
 
 /// grad p at every particle.
 /// Difference (eq. 10): sum_j V_j (p_j - p_i) K_ij with K the standard or corrected kernel

@@ -175,15 +175,18 @@ struct Simulation::Impl {
   }
 
   /// The noise damping's acceleration at v^n, or where dt is above its own explicit limit
-  /// (physics/momentum.hpp noiseDampingLimit: 6.25 ms for the viscous form at lambda 20, 1.95
-  /// ms for the biharmonic one at lambda 4) the mean rate of
-  /// n = ceil(dt / limit) substeps of dt / n, each within the limit, on the geometry at r^n:
-  /// the damping is a stabiliser, and its limit must not stop a run whose physics allows a
-  /// larger step (the rotating square's dt 0.01-0.1 s were rejected before).
-  std::vector<Vec2> noiseDampingRate() const {
+  /// (physics/momentum.hpp noiseDampingLimit, from this step's spectral bound: 3.7 ms for the
+  /// biharmonic form at lambda 4 on water disordered by 0.25 dx, a few times less on an
+  /// impact's compressed cluster) the mean rate of n = ceil(dt / limit) substeps of dt / n,
+  /// each within the limit, on the geometry at r^n: the damping is a stabiliser, and its
+  /// limit must not stop a run whose physics allows a larger step (the rotating square's dt
+  /// 0.01-0.1 s were rejected before). n goes to diagnostics.csv (damping_substeps).
+  std::vector<Vec2> noiseDampingRate() {
     const double dt = plan.dt;
-    const int substeps = noiseDampingSubsteps(def.scheme.noise_damping_form,
-                                              def.scheme.noise_damping, def.time.viscous, dt);
+    const int substeps =
+        noiseDampingSubsteps(def.scheme.noise_damping_form, def.scheme.noise_damping,
+                             noiseDampingSpectralBound(geometry, next.kind), dt);
+    diag.damping_substeps = substeps;
     std::vector<Vec2> rate = noiseRate(next.velocity);
     if (substeps == 1)
       return rate;

@@ -74,6 +74,9 @@ struct StepDiagnostics {
   int ppe_retries = 0;
   std::size_t L_fallbacks = 0, M_fallbacks = 0;
   std::size_t weak_ppe_rows = 0; ///< SPH(2) PPE rows replaced by Morris (weak diagonal)
+  /// Substeps of the noise damping in this step (0 without it; physics/momentum.hpp
+  /// noiseDampingSubsteps).
+  int damping_substeps = 0;
   PhaseTimes seconds;
 };
 

@@ -22,13 +22,14 @@ set_tests_properties(app:info_dam_break PROPERTIES
                      PASS_REGULAR_EXPRESSION "fluid 6400.*CFL.*viscous.*gravity.*memory")
 add_test(NAME app:info_until COMMAND $<TARGET_FILE:isph2> info ${cases}/dam_break.toml --until 0.5)
 set_tests_properties(app:info_until PROPERTIES PASS_REGULAR_EXPRESSION "1000 steps to t = 0.5 s")
-# The noise damping's own limit and the substeps it costs: biharmonic, lambda 4, the solitary
-# wave's dt 1e-4 s at 2e-3 s: 0.125^2 / 8 = 1.95 ms, 2 substeps.
+# The noise damping's own limit and the substeps it costs: biharmonic, lambda 4, on the
+# rotating square's initial lattice (spectral bound mu = 8.99): 2 / (4 mu^2) = 6.19 ms, so 4
+# substeps at dt 2e-2 s.
 add_test(NAME app:info_noise_damping_substeps
-         COMMAND $<TARGET_FILE:isph2> info ${cases}/solitary_wave.toml --set time.dt=2e-3
+         COMMAND $<TARGET_FILE:isph2> info ${cases}/rotating_square.toml --set time.dt=2e-2
                  --set scheme.noise_damping=4 --set scheme.noise_damping_form=biharmonic)
 set_tests_properties(app:info_noise_damping_substeps PROPERTIES PASS_REGULAR_EXPRESSION
-                     "noise +0.00195 s +\\(biharmonic noise damping[^\n]*, 2 at dt 0.002 s\\)")
+                     "noise +0.00619 s +\\(biharmonic noise damping[^\n]*mu = 8.99[^\n]*, 4 at dt 0.02 s\\)")
 
 add_test(NAME app:bad_case_file_exit_2
          COMMAND ${check} "-DARGS=info|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_unknown_key.toml"

@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -215,4 +217,87 @@ TEST_CASE("noise damping keeps disordered still water from gaining energy",
                                      << w.initial << " J/m");
   CHECK(w.largest <= 2.0 * w.first_peak);
   CHECK(w.energy_rise <= 1e-5 * w.initial);
+}
+
+namespace {
+
+/// N~ (noiseDampingAcceleration's operator per unit lambda h^2) as a dense matrix over the
+/// fluid velocities of patch p: column c is its action on the c-th unit velocity.
+Eigen::MatrixXd denseNoiseOperator(const Patch& p) {
+  const std::size_t m = p.points.size();
+  const double h = 1.3 * dx;
+  Eigen::MatrixXd A(2 * m, 2 * m);
+  for (std::size_t c = 0; c < 2 * m; ++c) {
+    std::vector<Vec2> v(m, Vec2::Zero());
+    v[c / 2][static_cast<int>(c % 2)] = 1.0;
+    const std::vector<Vec2> a = noiseViscousAcceleration(p.geometry, h * h, v, p.kind);
+    for (std::size_t r = 0; r < m; ++r)
+      for (int k = 0; k < 2; ++k)
+        A(static_cast<Eigen::Index>(2 * r + k), static_cast<Eigen::Index>(c)) = a[r][k];
+  }
+  return A;
+}
+
+/// A 12 x 12 patch at `spacing` dx, disordered by 0.25 of it, each particle of volume dx^2
+/// (compressed: the impact clusters of the dam break, docs/projection_stability.md).
+Patch compressedPatch(double spacing) {
+  Patch p;
+  p.points = test::lattice(12, 12, spacing * dx, 0.25);
+  p.volume.assign(p.points.size(), dx * dx);
+  p.kind.assign(p.points.size(), Kind::Fluid);
+  p.geometry = buildGeometry(p.points, p.volume, makeKernel("wendland_c2", 1.3 * dx));
+  return p;
+}
+
+} // namespace
+
+// The substeps come from a bound on N~'s spectrum that each step computes (Gershgorin on its
+// pair part). The bound must hold where particles are crowded too: there |mu| grows like
+// 1 / spacing^2, past the fixed 16 the limit assumed before (measured 2026-12-25: |mu| 7.2 at
+// 1 dx, 27.5 at 0.5 dx, 55 at 0.35 dx; bound / |mu| 1.45-1.9).
+TEST_CASE("the noise damping's spectral bound holds, crowded particles included",
+          "[physics][noise_damping]") {
+  const double spacing = GENERATE(1.0, 0.5, 0.35);
+  const Patch p = compressedPatch(spacing);
+  const Eigen::VectorXcd mu =
+      Eigen::EigenSolver<Eigen::MatrixXd>(denseNoiseOperator(p), false).eigenvalues();
+  const double largest_mu = mu.cwiseAbs().maxCoeff();
+  const double bound = noiseDampingSpectralBound(p.geometry, p.kind);
+  INFO("spacing " << spacing << " dx: |mu| up to " << largest_mu << ", bound " << bound);
+  CHECK(largest_mu <= bound);
+  CHECK(mu.real().maxCoeff() <= 1e-10 * largest_mu); // N~ damps: no eigenvalue above 0
+  if (spacing < 0.5)
+    CHECK(largest_mu > 16.0); // what the fixed limit assumed at most
+}
+
+// With the substeps from that bound the biharmonic damping, alone and explicit, takes energy
+// out of noise on a crowded cluster at the dam break's dt (5e-4 s, lambda 4); the single step
+// the fixed limit allowed there amplifies it.
+TEST_CASE("substepped noise damping decays noise on a crowded cluster",
+          "[physics][noise_damping]") {
+  const Patch p = compressedPatch(0.35);
+  const double lambda = 4.0, dt = 5e-4, h = 1.3 * dx;
+  const double mu = noiseDampingSpectralBound(p.geometry, p.kind);
+  const int substeps = noiseDampingSubsteps(NoiseDampingForm::Biharmonic, lambda, mu, dt);
+  const auto energyAfter = [&](int n) {
+    std::vector<Vec2> v = noise(p.points.size());
+    for (int step = 0; step < 20 * n; ++step) {
+      const auto a =
+          noiseDampingAcceleration(p.geometry, NoiseDampingForm::Biharmonic, lambda, h, v, p.kind);
+      for (std::size_t i = 0; i < v.size(); ++i)
+        v[i] += (dt / n) * a[i];
+    }
+    double e = 0.0;
+    for (const Vec2& x : v)
+      e += x.squaredNorm();
+    return e;
+  };
+  double start = 0.0;
+  for (const Vec2& x : noise(p.points.size()))
+    start += x.squaredNorm();
+  INFO("bound " << mu << ", " << substeps << " substeps; sum |v|^2 " << start << " -> "
+                << energyAfter(substeps) << " (substepped), " << energyAfter(1) << " (one step)");
+  CHECK(substeps > 1);
+  CHECK(energyAfter(substeps) < start);
+  CHECK(energyAfter(1) > start);
 }

@@ -338,8 +338,8 @@ TEST_CASE("step: Noise Damping and its form reach the run's case, -1 keeps the c
   CHECK(defaults->GetNoiseDamping() == -1.0); // clamped: -1 is "the case's"
   // The Taylor-Green vortex on 10 x 10 particles: its sine field is not linear over a kernel
   // support, so a strong damping takes kinetic energy out of it. lambda 1000 is far above
-  // the damping's explicit limit at the case's dt (0.125 / lambda = 1.25e-4 s against 2e-3
-  // s): it substeps instead of rejecting the run.
+  // the damping's explicit limit at the case's dt (2 / (lambda mu) = 2e-4 s on the lattice,
+  // mu = 9, against 2e-3 s): it substeps instead of rejecting the run.
   auto s = vtkSmartPointer<vtkISPH2Source>::New();
   s->SetCaseFile(ISPH2_TEST_CASES_DIR "/taylor_green.toml");
   s->SetParticleSpacing(0.1);
@@ -366,7 +366,7 @@ TEST_CASE("step: Noise Damping and its form reach the run's case, -1 keeps the c
   CHECK(isph2test::fieldValue(out, "step") == 10);
   CHECK(damped < (1.0 - 1e-3) * undamped);
   // The biharmonic form (Noise Damping Form) reaches the run too: another damping of the same
-  // field, substepped as well (its limit 0.125^2 / (2 lambda) = 7.8e-6 s).
+  // field, substepped as well (its limit 2 / (lambda mu^2) = 2.5e-5 s).
   st->SetNoiseDampingForm(1);
   const double biharmonic = kinetic(outputAt(st.Get(), 0.02));
   INFO("biharmonic, lambda 1000: " << biharmonic);
