@@ -121,7 +121,9 @@ struct Simulation::Impl {
     budget_mark = energies(next, def.physics.gravity);
   }
 
-  void updateNeighbours(std::span<const Vec2> positions) {
+  /// Neighbours and geometry at `positions`; the SPH(2) geometry too where the scheme needs it
+  /// and `with_sph2` (the predictor's damping and Morris viscosity do not).
+  void updateNeighbours(std::span<const Vec2> positions, bool with_sph2 = true) {
     NeighbourList list = std::move(geometry.neighbours); // its storage, refilled
     geometry.neighbours = NeighbourList{};               // valid (empty) should find throw
     {
@@ -131,7 +133,7 @@ struct Simulation::Impl {
     PhaseTimer t(diag.seconds.geometry);
     rebuildGeometry(geometry, positions, next.volume, std::move(list), kernel, def.scheme.geometry,
                     def.periodic);
-    if (sph2_needed)
+    if (sph2_needed && with_sph2)
       rebuildSph2Geometry(sph2, geometry, def.scheme.sph2);
     diag.L_fallbacks = geometry.L_fallback_count;
     diag.M_fallbacks = sph2_needed ? sph2.fallback_count : 0;
@@ -142,7 +144,8 @@ struct Simulation::Impl {
   void predictVelocity() {
     std::vector<Vec2> accel;
     if (viscous || noise_damping)
-      updateNeighbours(next.position);
+      updateNeighbours(next.position,
+                       viscous && def.scheme.viscous_laplacian == ViscousLaplacian::Sph2);
     PhaseTimer t(diag.seconds.predict);
     if (viscous)
       accel = viscousAcceleration(geometry, sph2_needed ? &sph2 : nullptr,
