@@ -44,9 +44,10 @@ std::vector<Vec2> noiseDampingAcceleration(const Geometry& g, NoiseDampingForm f
 /// An upper bound mu_G on |mu| over the spectrum of N~ (noiseDampingAcceleration) for the
 /// geometry g: Gershgorin's bound on its pair (Morris) part,
 ///   mu_G = max_i 2 h^2 sum_j 2 V_j |r_ij . grad w_ij| / (r_ij^2 + eta^2)  (fluid i and j).
-/// The subtraction of the linear part only lowers the spectrum: measured |mu|max / mu_G =
-/// 0.62-0.69 on free patches at disorder 0-0.4 dx (docs/projection_stability.md). 0 without
-/// fluid pairs.
+/// That bound is rigorous for the pair part alone; with the linear part subtracted the
+/// largest |mu| measured was 0.62-0.69 of it on patches and tanks at disorder 0-0.4 dx and
+/// 0.52-0.54 on patches crowded to 0.35-0.5 dx (dense spectra, docs/projection_stability.md;
+/// tests/core/test_noise_damping.cpp checks it). 0 without fluid pairs.
 double noiseDampingSpectralBound(const Geometry& g, std::span<const Kind> kind);
 
 /// The explicit (forward Euler) limit of noiseDampingAcceleration [s] for a spectrum within

@@ -178,9 +178,10 @@ struct Simulation::Impl {
   }
 
   /// The noise damping's acceleration at v^n, or where dt is above its own explicit limit
-  /// (physics/momentum.hpp noiseDampingLimit, from this step's spectral bound: 3.7 ms for the
-  /// biharmonic form at lambda 4 on water disordered by 0.25 dx, a few times less on an
-  /// impact's compressed cluster) the mean rate of n = ceil(dt / limit) substeps of dt / n,
+  /// (physics/momentum.hpp noiseDampingLimit, from this step's spectral bound: 3-4 ms for the
+  /// biharmonic form at lambda 4 on water disordered by 0.25 dx, 6.2 ms on a lattice, 20-90
+  /// times less where particles crowd to 0.35-0.5 dx) the mean rate of n = ceil(dt / limit)
+  /// substeps of dt / n,
   /// each within the limit, on the geometry at r^n: the damping is a stabiliser, and its
   /// limit must not stop a run whose physics allows a larger step (the rotating square's dt
   /// 0.01-0.1 s were rejected before). n goes to diagnostics.csv (damping_substeps).
