@@ -17,10 +17,10 @@ foreach(scheme isph2 conventional)
 endforeach()
 # Issue 15's acceptance for disordered still water (disorder 0.25 dx, to t = 10 s, without and
 # with shifting): total energy never above its first value (1e-5), kinetic energy never above
-# twice its first-0.2 s peak, no particle leaving. Both FAIL with today's projection (a
-# particle leaves at t = 0.523 / 0.829 s, measured 2026-12-18;
-# docs/projection_stability.md): the target the fix of the projection must meet, not a
-# regression check.
+# twice its first-0.2 s peak, the water line within 1 mm in every frame, no particle leaving.
+# Both FAIL with today's default (without shifting: CFL at 2.149 s; with it: kinetic energy
+# 3.77x, water line 5.4 mm down; measured 2026-12-25, docs/projection_stability.md): the target
+# a fix of the projection must meet, not a regression check.
 foreach(shifting false true)
   add_test(NAME validation_still_water_disordered_shifting_${shifting}
            COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/hydrostatic.toml

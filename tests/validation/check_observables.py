@@ -19,8 +19,9 @@ KIND:
   still_water    disordered still water (issue 15's acceptance): from diagnostics.csv, the
                  total energy never above its first value by more than 1e-5 of it, and the
                  kinetic energy never above twice its largest value of the first 0.2 s (the
-                 disordered surface's short waves may slosh and decay, never grow); the water
-                 line is not checked here
+                 disordered surface's short waves may slosh and decay, never grow); and from
+                 particles.h5, the water line (the mean over dx-wide columns of the highest
+                 fluid particle) within 1 mm of its first value in every frame written
 The run itself must finish (exit code 0). Prints its figures; exit code 1 on a miss.
 """
 import argparse
@@ -95,7 +96,33 @@ def check_rotating_square(rows, diagnostics, particles, ke_tolerance, detached_f
     return drift <= ke_tolerance and share <= detached_fraction
 
 
-def check_still_water(diagnostics):
+def case_dx(isph2, case_as_run):
+    """The particle spacing of the case as run, as isph2 info prints it."""
+    info = subprocess.run([isph2, "info", case_as_run], stdout=subprocess.PIPE, text=True,
+                          check=True)
+    return float(re.search(r"dx = ([0-9.eE+-]+) m", info.stdout).group(1))
+
+
+def water_line_drift(particles_h5, dx):
+    """Largest |water line - its first value| over the frames and the frame's time; the water
+    line is the mean over dx-wide columns of the highest fluid particle."""
+    import h5py  # only this check needs it (python3-h5py, scripts/install-deps.sh)
+    import numpy as np
+    worst, when, first = 0.0, 0.0, None
+    with h5py.File(particles_h5, "r") as f:
+        for name in sorted((k for k in f if k.startswith("Step#")), key=lambda k: int(k[5:])):
+            g = f[name]
+            fluid = g["kind"][:] == 0
+            x, y = g["x"][:][fluid], g["y"][:][fluid]
+            columns = np.floor(x / dx).astype(int)
+            line = np.mean([y[columns == c].max() for c in np.unique(columns)])
+            first = line if first is None else first
+            if abs(line - first) > worst:
+                worst, when = abs(line - first), float(g.attrs["TimeValue"])
+    return worst, when
+
+
+def check_still_water(diagnostics, water_line=None):
     te0 = diagnostics[0]["total_energy"]
     worst_te = max(diagnostics, key=lambda r: r["total_energy"])
     early = [r["kinetic_energy"] for r in diagnostics if r["time"] <= 0.2]
@@ -107,7 +134,13 @@ def check_still_water(diagnostics):
           f"(t = {worst_te['time']:.3f} s; first {te0:.6f}, rise {rise:.2e}, limit 1e-5); "
           f"kinetic energy at most {worst_ke['kinetic_energy']:.4g} J/m (t = "
           f"{worst_ke['time']:.3f} s) against twice the first 0.2 s peak {2 * peak:.4g}")
-    return rise <= 1e-5 and worst_ke["kinetic_energy"] <= 2 * peak
+    ok = rise <= 1e-5 and worst_ke["kinetic_energy"] <= 2 * peak
+    if water_line is not None:
+        drift, when = water_line
+        print(f"water line at most {1e3 * drift:.2f} mm from its first value (t = {when:.3f} s; "
+              f"limit 1 mm)")
+        ok = ok and drift <= 1e-3
+    return ok
 
 
 def main():
@@ -135,7 +168,10 @@ def main():
     run = subprocess.run(cmd)
     rows = read_csv(os.path.join(a.out, "observables.csv"))
     if a.kind == "still_water":
-        ok = check_still_water(read_csv(os.path.join(a.out, "diagnostics.csv")))
+        ok = check_still_water(
+            read_csv(os.path.join(a.out, "diagnostics.csv")),
+            water_line_drift(os.path.join(a.out, "particles.h5"),
+                             case_dx(a.isph2, os.path.join(a.out, "case.toml"))))
     elif a.kind == "hydrostatic":
         ok = check_hydrostatic(rows)
     elif a.kind == "martin_moyce":
