@@ -19,6 +19,13 @@ std::vector<double> component(std::span<const Vec2> v, int c) {
   return out;
 }
 
+/// The Morris Laplacian's weight of pair k = (i, j), 2 V_j r_ij . grad w_ij / (r_ij^2 + eta^2)
+/// over fluid neighbours: the free-slip viscosity, the noise damping and its spectral bound.
+double morrisPairWeight(const Geometry& g, std::size_t k, double eta2) {
+  return 2.0 * g.volume[g.neighbours.indices[k]] * g.r_ij[k].dot(g.grad_w[k]) /
+         (g.r_ij[k].squaredNorm() + eta2);
+}
+
 /// Morris Laplacian of v over fluid neighbours only (free-slip walls).
 Vec2 fluidOnlyMorris(const Geometry& g, std::span<const Vec2> v, std::span<const Kind> kind,
                      std::size_t i, double eta2) {
@@ -26,8 +33,7 @@ Vec2 fluidOnlyMorris(const Geometry& g, std::span<const Vec2> v, std::span<const
   for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
     const std::uint32_t j = g.neighbours.indices[k];
     if (kind[j] == Kind::Fluid)
-      sum += 2.0 * g.volume[j] * g.r_ij[k].dot(g.grad_w[k]) /
-             (g.r_ij[k].squaredNorm() + eta2) * (v[j] - v[i]);
+      sum += morrisPairWeight(g, k, eta2) * (v[j] - v[i]);
   }
   return sum;
 }
@@ -98,8 +104,7 @@ std::vector<Vec2> noiseViscous(const Geometry& g, double nu, std::span<const Vec
         continue;
       const Vec2& r = g.r_ij[k];
       const Vec2 linear = 0.5 * (grad[i] + grad[j]) * r;
-      sum += 2.0 * g.volume[j] * r.dot(g.grad_w[k]) / (r.squaredNorm() + eta2) *
-             (v[j] - v[i] - linear);
+      sum += morrisPairWeight(g, k, eta2) * (v[j] - v[i] - linear);
     }
     a[i] = nu * sum;
   }
@@ -159,10 +164,8 @@ double noiseDampingSpectralBound(const Geometry& g, std::span<const Kind> kind) 
       continue;
     double diagonal = 0.0;
     for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
-      const std::uint32_t j = g.neighbours.indices[k];
-      if (kind[j] == Kind::Fluid)
-        diagonal += 2.0 * g.volume[j] * std::abs(g.r_ij[k].dot(g.grad_w[k])) /
-                    (g.r_ij[k].squaredNorm() + eta2);
+      if (kind[g.neighbours.indices[k]] == Kind::Fluid)
+        diagonal += std::abs(morrisPairWeight(g, k, eta2));
     }
     bound = std::max(bound, 2.0 * h2 * diagonal);
   }

@@ -76,11 +76,15 @@ def check_taylor_green(rows):
     return last["velocity_error"] <= 0.05
 
 
+def info_text(isph2, case_as_run):
+    """What `isph2 info` prints for the case as run."""
+    return subprocess.run([isph2, "info", case_as_run], stdout=subprocess.PIPE, text=True,
+                          check=True).stdout
+
+
 def fluid_particles(isph2, case_as_run):
     """Fluid particles of the case as run, as isph2 info counts them."""
-    info = subprocess.run([isph2, "info", case_as_run], stdout=subprocess.PIPE, text=True,
-                          check=True)
-    return int(re.search(r"fluid (\d+),", info.stdout).group(1))
+    return int(re.search(r"fluid (\d+),", info_text(isph2, case_as_run)).group(1))
 
 
 def check_rotating_square(rows, diagnostics, particles, ke_tolerance, detached_fraction):
@@ -98,9 +102,7 @@ def check_rotating_square(rows, diagnostics, particles, ke_tolerance, detached_f
 
 def case_dx(isph2, case_as_run):
     """The particle spacing of the case as run, as isph2 info prints it."""
-    info = subprocess.run([isph2, "info", case_as_run], stdout=subprocess.PIPE, text=True,
-                          check=True)
-    return float(re.search(r"dx = ([0-9.eE+-]+) m", info.stdout).group(1))
+    return float(re.search(r"dx = ([0-9.eE+-]+) m", info_text(isph2, case_as_run)).group(1))
 
 
 def water_line_drift(particles_h5, dx):
