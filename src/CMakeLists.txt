@@ -23,6 +23,7 @@ add_library(isph2_core STATIC
   operators/compatible_kernel.cpp
   operators/sbp_kernel.cpp
   surface/free_surface.cpp
+  surface/surface_plane.cpp
   settings/scheme_settings.cpp
   cases/initial_fields.cpp
   solver/step_checks.cpp

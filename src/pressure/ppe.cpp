@@ -1,6 +1,7 @@
 #include "pressure/ppe.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace isph2 {
@@ -22,18 +23,44 @@ double approachPressure(const PpeInputs& in, std::size_t w, std::size_t f, const
   return approach > 0.0 && depth > 0.0 ? in.density / in.dt * approach * depth : 0.0;
 }
 
+/// The extrapolation row's fit at free-surface particle i: sum_j w_ij D_j^2 over its fluid
+/// neighbours, D_j their depth under i's surface line. Below 0.1 dx^2 sum_j w_ij (root-mean-
+/// square depth under a third of a spacing) the neighbours lie along the line, a sheet or a
+/// drop: they say nothing of the slope, and i keeps p = 0.
+double extrapolationDepthMoment(const Geometry& g, const PpeInputs& in, std::size_t i) {
+  const SurfacePlane& plane = in.surface_plane[i];
+  if (!plane.valid)
+    return 0.0;
+  double moment = 0.0, weight = 0.0;
+  for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k)
+    if (in.kind[g.neighbours.indices[k]] == Kind::Fluid) {
+      const double depth = plane.height - plane.normal.dot(g.r_ij[k]);
+      moment += g.w_ij[k] * depth * depth;
+      weight += g.w_ij[k];
+    }
+  return moment >= 0.1 * in.dx * in.dx * weight ? moment : 0.0;
+}
+
+bool extrapolatedSurface(const Geometry& g, const PpeInputs& in, std::size_t i) {
+  return !in.surface_plane.empty() && in.kind[i] == Kind::Fluid && in.free_surface[i] &&
+         extrapolationDepthMoment(g, in, i) > 0.0;
+}
+
 void assignRoles(const Geometry& g, const PpeInputs& in, PpeSystem& s) {
   const std::size_t n = g.particleCount();
   s.role.assign(n, PpeRole::Dirichlet);
   s.row_of.assign(n, -1);
   s.particle_of.clear();
+  s.surface_row.clear();
   bool any_dirichlet = false;
   for (std::size_t i = 0; i < n; ++i) {
     if (in.kind[i] == Kind::Dummy) {
       s.role[i] = PpeRole::Mirrored;
       continue;
     }
-    bool unknown = in.kind[i] == Kind::Fluid && !in.free_surface[i];
+    const bool extrapolated = extrapolatedSurface(g, in, i);
+    bool unknown = (in.kind[i] == Kind::Fluid && !in.free_surface[i]) || extrapolated;
+    any_dirichlet = any_dirichlet || extrapolated; // its row fixes the pressure's level
     if (in.kind[i] == Kind::Wall || in.kind[i] == Kind::Piston) {
       // A wall particle with no fluid in its support has nothing to push: p = 0.
       for (std::uint32_t j : g.neighbours.row(i))
@@ -43,6 +70,7 @@ void assignRoles(const Geometry& g, const PpeInputs& in, PpeSystem& s) {
       s.role[i] = PpeRole::Unknown;
       s.row_of[i] = static_cast<std::int64_t>(s.particle_of.size());
       s.particle_of.push_back(static_cast<std::uint32_t>(i));
+      s.surface_row.push_back(extrapolated ? 1 : 0);
     } else {
       any_dirichlet = true;
     }
@@ -117,6 +145,30 @@ std::int64_t fluidRow(const Geometry& g, const PpeStencil& stencil, const PpeInp
   }
   entries.add(row, diagonal);
   return -1;
+}
+
+/// p_i - H_i sum_j (w_ij D_j / sum_k w_ik D_k^2) p_j = 0 over i's fluid neighbours: the
+/// pressure of a field linear across i's surface line that vanishes on it, G = sum w D p /
+/// sum w D^2. Scaled by i's Laplacian diagonal (1/dx^2 if it has none) so that the solver's
+/// residual weighs it like the other rows.
+void surfaceRow(const Geometry& g, const PpeStencil& stencil, const PpeInputs& in,
+                const PpeSystem& s, std::size_t i, int row, RowEntries& entries, double& rhs) {
+  const SurfacePlane& plane = in.surface_plane[i];
+  const double moment = extrapolationDepthMoment(g, in, i);
+  double scale = 0.0;
+  for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k)
+    scale += stencil.c[k];
+  if (!(scale > 0.0) || !std::isfinite(scale))
+    scale = 1.0 / (in.dx * in.dx);
+  rhs = 0.0;
+  entries.add(row, scale);
+  for (std::size_t k = g.neighbours.offsets[i]; k < g.neighbours.offsets[i + 1]; ++k) {
+    const std::size_t j = g.neighbours.indices[k];
+    if (in.kind[j] != Kind::Fluid || s.role[j] != PpeRole::Unknown)
+      continue; // a Dirichlet neighbour's p = 0 adds nothing
+    const double depth = plane.height - plane.normal.dot(g.r_ij[k]);
+    entries.add(static_cast<int>(s.row_of[j]), -scale * plane.height * g.w_ij[k] * depth / moment);
+  }
 }
 
 } // namespace
@@ -195,7 +247,9 @@ void assembleRows(const Geometry& g, const PpeStencil& stencil, const PpeInputs&
   for (std::ptrdiff_t r = 0; r < rows; ++r) {
     const std::size_t i = s.particle_of[static_cast<std::size_t>(r)];
     RowEntries entries{s.scratch_column.data() + slot[r], s.scratch_value.data() + slot[r]};
-    if (in.kind[i] == Kind::Fluid) {
+    if (s.surface_row[static_cast<std::size_t>(r)]) {
+      surfaceRow(g, stencil, in, s, i, static_cast<int>(r), entries, s.b[r]);
+    } else if (in.kind[i] == Kind::Fluid) {
       const std::int64_t dummy =
           fluidRow(g, stencil, in, s, i, source[i], static_cast<int>(r), entries, s.b[r]);
       if (dummy >= 0) {

@@ -13,6 +13,7 @@
 
 #include "operators/sph2_operators.hpp"
 #include "pressure/linear_solver.hpp"
+#include "surface/surface_plane.hpp"
 
 #include <Eigen/Core>
 
@@ -58,6 +59,14 @@ struct PpeInputs {
   /// The fluid's gradient counts only where |grad p - rho g| <= this times rho |g| (with
   /// gravity; without it, always).
   double extrapolation_bound = std::numeric_limits<double>::infinity();
+  /// SurfacePressure::Extrapolated: per particle, the local surface line of each free-surface
+  /// fluid particle (surface/surface_plane.hpp). Empty (the paper's choice): p = 0 on every
+  /// free-surface particle. Otherwise a surface particle whose line is valid and whose fluid
+  /// neighbours reach below it gets a row p_i = H_i G_i instead: its height H_i under the
+  /// line times the pressure's slope G_i across the line, a weighted least-squares fit
+  /// through zero on the line of its fluid neighbours' pressures against their depths.
+  std::span<const SurfacePlane> surface_plane{};
+  double dx = 0.0; ///< the particle spacing (the fit's depth test)
 };
 
 struct PpeSystem {
@@ -66,6 +75,9 @@ struct PpeSystem {
   std::vector<PpeRole> role;
   std::vector<std::int64_t> row_of;       ///< per particle: its row, or -1
   std::vector<std::uint32_t> particle_of; ///< per row: its particle
+  /// per row: 1 for a free-surface particle's extrapolation row (PpeInputs::surface_plane),
+  /// whose right-hand side is 0 whatever the source (no divergence condition there)
+  std::vector<std::uint8_t> surface_row;
   /// No Dirichlet condition anywhere (periodic box): zero-mean source, a 1e-6 diagonal
   /// shift, and a zero-mean pressure.
   bool pinned = false;

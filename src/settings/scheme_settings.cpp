@@ -50,6 +50,8 @@ constexpr EnumNames<NoiseDampingForm, 2> noise_damping_forms{
 constexpr EnumNames<WallExtrapolation, 2> wall_extrapolations{
     {{WallExtrapolation::Hydrostatic, "hydrostatic"},
      {WallExtrapolation::FluidGradient, "fluid_gradient"}}};
+constexpr EnumNames<SurfacePressure, 2> surface_pressures{
+    {{SurfacePressure::Zero, "zero"}, {SurfacePressure::Extrapolated, "extrapolated"}}};
 
 [[noreturn]] void fail(const char* key, double value, const char* requirement) {
   throw std::invalid_argument(std::string(key) + " = " + std::to_string(value) + ": " +
@@ -111,6 +113,12 @@ std::string name(WallExtrapolation v) {
 }
 std::string name(NoiseDampingForm v) {
   return enumName(v, noise_damping_forms);
+}
+SurfacePressure parseSurfacePressure(std::string_view s) {
+  return parseEnumName(s, surface_pressures, "surface pressure");
+}
+std::string name(SurfacePressure v) {
+  return enumName(v, surface_pressures);
 }
 
 void PpeSettings::validate() const {
@@ -196,6 +204,13 @@ void SchemeSettings::validate() const {
                        ppe.divergence == DivergenceForm::AdjointDifference ||
                        ppe.divergence == DivergenceForm::AdjointConsistent ||
                        ppe.divergence == DivergenceForm::AdjointInterior;
+  if (ppe.surface_pressure == SurfacePressure::Extrapolated &&
+      (ppe.laplacian == PpeLaplacian::Composite || ppe.laplacian == PpeLaplacian::Exact))
+    throw std::invalid_argument("scheme.surface_pressure = \"extrapolated\" needs "
+                                "scheme.ppe_laplacian = \"sph2\" or \"morris\" (it is \"" +
+                                name(ppe.laplacian) +
+                                "\"; the composite and exact PPEs keep "
+                                "p = 0 on the surface)");
   if (ppe.laplacian == PpeLaplacian::Composite &&
       (pressure_gradient != PressureGradientForm::Difference ||
        gradient_kernel == GradientKernel::Sph2))

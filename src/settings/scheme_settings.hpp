@@ -68,6 +68,14 @@ enum class NoiseDampingForm { Viscous, Biharmonic };
 /// fluid's own pressure gradient of the previous step for the tangential part (the normal
 /// part stays rho (g - a_wall) . n, the wall's Neumann condition) [choice, ours].
 enum class WallExtrapolation { Hydrostatic, FluidGradient };
+/// The free-surface particles' pressure. Zero: the paper's (p = 0 on each of them).
+/// Extrapolated [ours]: p_i = H_i G_i, H_i the particle's height under the line through it
+/// and its surface neighbours, G_i the pressure's slope across that line from its fluid
+/// neighbours (pressure/ppe.hpp). A surface particle off that line by delta then has the
+/// pressure its neighbours' linear field gives it, where p = 0 left the corrected gradient
+/// an error rho |g| delta along its own normal (docs/projection_stability.md, "2026-12-25
+/// (2)").
+enum class SurfacePressure { Zero, Extrapolated };
 
 /// Parse / print the names used in case files and on the command line. parse* throw
 /// std::invalid_argument naming the value and listing the accepted names.
@@ -80,6 +88,7 @@ LinearSolverKind parseLinearSolverKind(std::string_view s);
 ViscousLaplacian parseViscousLaplacian(std::string_view s);
 NoiseDampingForm parseNoiseDampingForm(std::string_view s);
 WallExtrapolation parseWallExtrapolation(std::string_view s);
+SurfacePressure parseSurfacePressure(std::string_view s);
 std::string name(PpeLaplacian v);
 std::string name(DivergenceForm v);
 std::string name(PressureGradientForm v);
@@ -89,6 +98,7 @@ std::string name(LinearSolverKind v);
 std::string name(ViscousLaplacian v);
 std::string name(NoiseDampingForm v);
 std::string name(WallExtrapolation v);
+std::string name(SurfacePressure v);
 
 struct PpeSettings {
   PpeLaplacian laplacian = PpeLaplacian::Sph2;
@@ -117,6 +127,8 @@ struct PpeSettings {
   /// 1 cm standing wave, docs/projection_stability.md): 0.5 -> out at 0.876 s / 6.25 s, no bound
   /// 0.805 s / 6.28 s, the hydrostatic rows 0.906 s / 2.47 s (half-spacing guard for the wave).
   double wall_extrapolation_bound = 0.5;
+  /// With the SPH(2) and Morris Laplacians (the composite and exact PPEs keep p = 0).
+  SurfacePressure surface_pressure = SurfacePressure::Zero;
   /// The kinematic wall guard (physics/wall_guard) stops fluid moving into a wall once it
   /// is closer than this many dx to a wall particle along its normal; 0 switches it off.
   /// At rest the first fluid column sits 1 dx from the wall layer, so the default 1 stops

@@ -69,7 +69,7 @@ Eigen::VectorXd ProjectionProbe::divergence(const Eigen::VectorXd& v) const {
       {f_.state.kind, f_.mirror, f_.state.free_surface, f_.near_surface_det, f_.compatible_kernel});
   Eigen::VectorXd out = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(f_.ppe.particle_of.size()));
   for (std::size_t r = 0; r < f_.ppe.particle_of.size(); ++r)
-    if (f_.state.kind[f_.ppe.particle_of[r]] == Kind::Fluid)
+    if (f_.state.kind[f_.ppe.particle_of[r]] == Kind::Fluid && !f_.ppe.surface_row[r])
       out[static_cast<Eigen::Index>(r)] = div[f_.ppe.particle_of[r]];
   return out;
 }

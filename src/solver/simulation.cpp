@@ -16,6 +16,7 @@
 #include "solver/projection_probe.hpp"
 #include "solver/step_checks.hpp"
 #include "solver/time_step.hpp"
+#include "surface/surface_plane.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -75,6 +76,7 @@ struct Simulation::Impl {
   bool noise_damping; ///< scheme.noise_damping > 0
   std::vector<std::int64_t> mirror;
   std::vector<Vec2> wall_normal;
+  std::vector<SurfacePlane> surface_planes; ///< this step's, with the extrapolated surface pressure
   std::unique_ptr<LinearSolver> solver;
   /// det L at or below which a particle is near the free surface; -1 when the case has no
   /// free surface (surface method none), where a low det L only means disorder.
@@ -230,6 +232,8 @@ struct Simulation::Impl {
     diag.detached_surface =
         isph2::detachedSurfaceCount(geometry, next.free_surface, candidate, 1.5 * def.dx);
     diag.close_particles = isph2::closeParticleCount(geometry, next.kind, 0.5 * def.dx);
+    if (def.scheme.ppe.surface_pressure == SurfacePressure::Extrapolated)
+      surface_planes = localSurfacePlanes(geometry, kernel, next.kind, next.free_surface);
     if (def.scheme.gradient_kernel == GradientKernel::Compatible)
       buildCompatibleKernel(geometry, next.kind, next.free_surface, compatible);
     else if (def.scheme.gradient_kernel == GradientKernel::Sbp)
@@ -248,6 +252,8 @@ struct Simulation::Impl {
     if (def.scheme.ppe.wall_approach_pressure) // an empty span switches the term off
       in.wall_normal = wall_normal;
     in.dt = plan.dt;
+    in.dx = def.dx;
+    in.surface_plane = surface_planes;     // empty unless scheme.surface_pressure = extrapolated
     in.previous_velocity = state.velocity; // a moving piston's acceleration
     if (def.scheme.ppe.wall_extrapolation == WallExtrapolation::FluidGradient &&
         last_pressure_gradient.size() == next.size()) {
@@ -437,7 +443,7 @@ struct Simulation::Impl {
     Eigen::VectorXd b = Eigen::VectorXd::Zero(ppe.A.rows());
     for (std::size_t r = 0; r < ppe.particle_of.size(); ++r) {
       const std::uint32_t i = ppe.particle_of[r];
-      if (next.kind[i] == Kind::Fluid)
+      if (next.kind[i] == Kind::Fluid && !ppe.surface_row[r])
         b[static_cast<Eigen::Index>(r)] = -def.physics.density / plan.dt * div[i];
     }
     if (ppe.pinned) // as regulariseConstantMode made the first right-hand side: consistent

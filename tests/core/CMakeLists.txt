@@ -19,6 +19,7 @@ add_executable(isph2_core_tests
   test_sbp_kernel.cpp
   test_step_map.cpp
   test_wall_extrapolation.cpp
+  test_surface_pressure.cpp
 )
 target_link_libraries(isph2_core_tests PRIVATE isph2_core Catch2::Catch2)
 isph2_set_warnings(isph2_core_tests)
