@@ -29,6 +29,17 @@ foreach(shifting false true)
   set_tests_properties(validation_still_water_disordered_shifting_${shifting}
                        PROPERTIES LABELS validation TIMEOUT 7200)
 endforeach()
+# The same bounds with the two options that meet them together (2026-12-25,
+# docs/projection_stability.md "2026-12-25 (2)": the extrapolated surface pressure and the
+# shifting's 0.1 m/s speed floor; neither is a default).
+add_test(NAME validation_still_water_disordered_shifting_extrapolated_floor
+         COMMAND /usr/bin/python3 ${check} ${isph2_exe} ${cases}/hydrostatic.toml
+                 ${out}/still_water_extrapolated_floor still_water --until 10
+                 --set initial.disorder=0.25 --set scheme.shifting.enabled=true
+                 --set scheme.shifting.reference_speed=0.1
+                 --set scheme.surface_pressure=extrapolated)
+set_tests_properties(validation_still_water_disordered_shifting_extrapolated_floor
+                     PROPERTIES LABELS validation TIMEOUT 7200)
 # The paper's rotating square at dx = 5 mm to t = 3 s with the settings that get there (dt
 # 1e-3 s and shifting, the case file's header; about 10 min on 2 threads): kinetic energy
 # within 1 % and at most 2 % of the particles detached from the surface at any step.
