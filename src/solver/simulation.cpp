@@ -233,7 +233,8 @@ struct Simulation::Impl {
         isph2::detachedSurfaceCount(geometry, next.free_surface, candidate, 1.5 * def.dx);
     diag.close_particles = isph2::closeParticleCount(geometry, next.kind, 0.5 * def.dx);
     if (def.scheme.ppe.surface_pressure == SurfacePressure::Extrapolated)
-      surface_planes = localSurfacePlanes(geometry, kernel, next.kind, next.free_surface);
+      surface_planes =
+          localSurfacePlanes(geometry, kernel, next.kind, next.free_surface, next.surface_normal);
     if (def.scheme.gradient_kernel == GradientKernel::Compatible)
       buildCompatibleKernel(geometry, next.kind, next.free_surface, compatible);
     else if (def.scheme.gradient_kernel == GradientKernel::Sbp)

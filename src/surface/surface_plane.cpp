@@ -1,7 +1,5 @@
 #include "surface/surface_plane.hpp"
 
-#include "surface/free_surface.hpp"
-
 #include <Eigen/Eigenvalues>
 
 #include <variant>
@@ -15,7 +13,8 @@ bool surfaceFluid(std::span<const Kind> kind, std::span<const std::uint8_t> free
 }
 
 SurfacePlane planeAt(const Geometry& g, std::span<const Kind> kind,
-                     std::span<const std::uint8_t> free_surface, std::size_t i, double w0) {
+                     std::span<const std::uint8_t> free_surface, const Vec2& own, std::size_t i,
+                     double w0) {
   const auto& nl = g.neighbours;
   // Weighted centroid of i (at the origin) and its surface neighbours, relative to i.
   double weight = w0;
@@ -38,7 +37,6 @@ SurfacePlane planeAt(const Geometry& g, std::span<const Kind> kind,
       spread += g.w_ij[k] * e * e.transpose();
     }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(spread);
-  const Vec2 own = surfaceNormal(g, i);
   if (eigen.info() != Eigen::Success || !(eigen.eigenvalues()(1) > 0.0) || own.isZero())
     return plane;
   Vec2 n = eigen.eigenvectors().col(0); // least spread: across the line
@@ -54,7 +52,8 @@ SurfacePlane planeAt(const Geometry& g, std::span<const Kind> kind,
 
 std::vector<SurfacePlane> localSurfacePlanes(const Geometry& g, const Kernel& kernel,
                                              std::span<const Kind> kind,
-                                             std::span<const std::uint8_t> free_surface) {
+                                             std::span<const std::uint8_t> free_surface,
+                                             std::span<const Vec2> normal) {
   const std::size_t n = g.particleCount();
   const double w0 = std::visit([](const auto& k) { return k.w(0.0); }, kernel);
   std::vector<SurfacePlane> planes(n);
@@ -62,7 +61,8 @@ std::vector<SurfacePlane> localSurfacePlanes(const Geometry& g, const Kernel& ke
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
     if (surfaceFluid(kind, free_surface, static_cast<std::size_t>(i)))
       planes[static_cast<std::size_t>(i)] =
-          planeAt(g, kind, free_surface, static_cast<std::size_t>(i), w0);
+          planeAt(g, kind, free_surface, normal[static_cast<std::size_t>(i)],
+                  static_cast<std::size_t>(i), w0);
   return planes;
 }
 

@@ -23,9 +23,11 @@ struct SurfacePlane {
 /// One entry per particle; valid only at free-surface fluid particles that have at least one
 /// free-surface fluid neighbour. The line's normal is the direction of least spread of the
 /// points (so walls and the fluid below do not tilt it, unlike the kernel-sum normal next to
-/// a wall), oriented like surfaceNormal(g, i).
+/// a wall), oriented like the detector's normal (`normal`: SurfaceResult::normal, the
+/// kernel-sum normal at surface particles).
 std::vector<SurfacePlane> localSurfacePlanes(const Geometry& g, const Kernel& kernel,
                                              std::span<const Kind> kind,
-                                             std::span<const std::uint8_t> free_surface);
+                                             std::span<const std::uint8_t> free_surface,
+                                             std::span<const Vec2> normal);
 
 } // namespace isph2

@@ -24,6 +24,7 @@ struct Block {
   std::vector<Kind> kind;
   Geometry geometry;
   std::vector<std::uint8_t> surface;
+  std::vector<Vec2> normal; ///< the detector's, at surface particles
 };
 
 /// A 24 x 8 lattice block sheared so that every row lies on y = y0 + slope x.
@@ -35,7 +36,9 @@ Block block(double slope) {
   const std::vector<double> volume(b.position.size(), b.dx * b.dx);
   const Kernel kernel = makeKernel("wendland_c2", 1.3 * b.dx);
   b.geometry = buildGeometry(b.position, volume, kernel);
-  b.surface = detectFreeSurface(b.geometry, SurfaceSettings{}).free_surface;
+  SurfaceResult detected = detectFreeSurface(b.geometry, SurfaceSettings{});
+  b.surface = std::move(detected.free_surface);
+  b.normal = std::move(detected.normal);
   return b;
 }
 
@@ -53,7 +56,7 @@ TEST_CASE("the local surface line lies on a straight top row and measures a part
   SECTION("a tilted straight row: the line is the row, every height 0") {
     const double slope = 0.1;
     const Block b = block(slope);
-    const auto planes = localSurfacePlanes(b.geometry, kernel, b.kind, b.surface);
+    const auto planes = localSurfacePlanes(b.geometry, kernel, b.kind, b.surface, b.normal);
     const Vec2 normal = Vec2(-slope, 1.0).normalized();
     int checked = 0;
     for (std::size_t i = 0; i < b.position.size(); ++i)
@@ -78,8 +81,9 @@ TEST_CASE("the local surface line lies on a straight top row and measures a part
     lifted.position[top].y() += lift;
     const std::vector<double> volume(b.position.size(), b.dx * b.dx);
     lifted.geometry = buildGeometry(lifted.position, volume, kernel);
-    lifted.surface = detectFreeSurface(lifted.geometry, SurfaceSettings{}).free_surface;
-    const auto planes = localSurfacePlanes(lifted.geometry, kernel, lifted.kind, lifted.surface);
+    SurfaceResult detected = detectFreeSurface(lifted.geometry, SurfaceSettings{});
+    const auto planes = localSurfacePlanes(lifted.geometry, kernel, lifted.kind,
+                                           detected.free_surface, detected.normal);
     REQUIRE(planes[top].valid);
     CHECK(planes[top].normal.dot(Vec2(0, 1)) == Approx(1.0).margin(1e-12));
     // The row's neighbours at +-dx and +-2 dx along it (the support is 2.6 dx), a quarter
@@ -122,7 +126,7 @@ TEST_CASE("with the extrapolated surface pressure the surface particles take the
     const ParticleSet& p = sim.state();
     const Kernel kernel = makeKernel(d.scheme.kernel, d.scheme.h_over_dx * d.dx);
     const Geometry g = buildGeometry(p.position, p.volume, kernel);
-    const auto planes = localSurfacePlanes(g, kernel, p.kind, p.free_surface);
+    const auto planes = localSurfacePlanes(g, kernel, p.kind, p.free_surface, p.surface_normal);
     int checked = 0, off_line = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.kind[i] != Kind::Fluid || !p.free_surface[i] || !planes[i].valid)
